@@ -1,0 +1,60 @@
+#pragma once
+// The parallel plumbing the time loop talks to (LAMMPS' Comm): owns the decomposition,
+// the halo pattern and the neighbour list, and decides when they must be rebuilt.
+#include <mpi.h>
+
+#include "tsunagi/decomposition.hpp"
+#include "tsunagi/halo.hpp"
+#include "tsunagi/neighbour_list.hpp"
+#include "tsunagi/particles.hpp"
+
+namespace tsunagi {
+
+struct DomainStats {
+  long rebuilds = 0, repartitions = 0;
+  std::int64_t removedFluid = 0, removedOther = 0;  // left the domain so far
+  double imbalance = 1.0;       // max / mean owned particles, at the last rebuild
+  double ghostFraction = 0.0;   // ghosts / owned, summed over ranks, at the last rebuild
+  std::int64_t globalOwned = 0;
+};
+
+class Domain {
+ public:
+  /// re: influence radius; skin: extra neighbour-list radius (m). Collective.
+  Domain(MPI_Comm comm, const Box& box, std::array<bool, 3> periodic, int dimension, double re,
+         double skin, double repartitionImbalance);
+
+  /// First distribution of freshly generated particles (any rank may hold any particle):
+  /// partition by their counts, migrate, build halo and neighbours. Collective.
+  void distribute(Particles& p);
+  /// Before kernels that read ghosts after positions changed: rebuild (migrate, maybe
+  /// repartition, new halo and neighbour list) when any particle moved more than skin/2
+  /// since the last build or when `force`; else forward `mask` to the ghosts. Returns true
+  /// on a rebuild (every field then is current on ghosts). Collective.
+  bool refresh(Particles& p, FieldMask mask, bool force = false);
+  /// Forward fields to ghosts along the current pattern. Collective.
+  void forward(Particles& p, FieldMask mask) { halo_.forward(comm_, p, mask); }
+
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const Decomposition& decomposition() const { return dec_; }
+  Decomposition& decomposition() { return dec_; }
+  const DomainStats& stats() const { return stats_; }
+  MPI_Comm comm() const { return comm_; }
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+ private:
+  void rebuild(Particles& p);
+  void repartition(Particles& p);
+
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1, dim_ = 3;
+  double re_, skin_, imbalanceLimit_;
+  Decomposition dec_;
+  Halo halo_;
+  NeighbourList neighbours_;
+  std::vector<Vec3> reference_;  // owned positions at the last build
+  DomainStats stats_;
+};
+
+}  // namespace tsunagi

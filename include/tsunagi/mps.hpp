@@ -1,0 +1,99 @@
+#pragma once
+// MPS operators and kernels (method.md sections 1-2). Kernels loop over owned particles,
+// read ghosts through the neighbour list, and never communicate.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tsunagi/neighbour_list.hpp"
+#include "tsunagi/particles.hpp"
+
+namespace tsunagi {
+
+/// Constants of the initial lattice: n0 (PND of an interior particle), lambda (Laplacian
+/// model constant, m^2) and N0 (its neighbour count), computed by summing over the lattice.
+struct MpsConstants {
+  int dim = 3;
+  double l0 = 0, re = 0;
+  double n0 = 0, lambda = 0;
+  int N0 = 0;
+};
+MpsConstants latticeConstants(int dim, double l0, double reRatio);
+
+/// w(r) = re/r - 1 for 0 < r < re, else 0.
+inline double weight(double r, double re) { return (r > 0 && r < re) ? re / r - 1.0 : 0.0; }
+
+/// Dummy particles only fill the number density; every other kind carries a pressure.
+inline bool hasPressure(Kind k) { return k != Kind::Dummy; }
+
+/// n_i = sum_j w(r_ij) and N_i = #{j : r_ij < re}, for owned i.
+void numberDensity(Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                   std::vector<std::int32_t>& neighbourCount);
+
+/// Free surface: N_i < threshold * N0 (Tanaka & Masunaga's count criterion). Sets
+/// p.surface for owned particles; dummy particles are never on the surface (not in the PPE).
+void markFreeSurface(Particles& p, const std::vector<std::int32_t>& neighbourCount,
+                     const MpsConstants& c, double threshold);
+
+/// Explicit acceleration of owned fluid particles: nu <lap u> + g, with non-slip walls
+/// (wall and dummy particles carry the wall velocity). Writes acc for owned i (0 for others).
+void viscousAcceleration(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                         double viscosity, std::vector<Vec3>& acc);
+
+/// <div u>_i = (d/n0) sum_j (u_j - u_i).r_ij w / r^2 over particles with a pressure.
+double velocityDivergence(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i);
+
+/// Stabilised gradient (d/n0) sum_j (P_j - Phat_i) r_ij w / r^2, Phat_i = min(P_i, min_j P_j).
+Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i);
+
+/// One row of the PPE  sum_j a_ij (P_i - P_j) + (rho alpha / dt^2) P_i = -source_i,
+/// a_ij = (2d / (lambda n0)) w_ij over neighbours with a pressure; neighbours on the free
+/// surface have P = 0 and enter the diagonal only. Symmetric positive definite when every
+/// connected set of rows touches the surface or alpha > 0.
+struct PpeRow {
+  double diagonal = 0, rhs = 0;
+  std::vector<std::int64_t> columns;  // global rows of unknown neighbours
+  std::vector<double> values;
+};
+struct PpeParameters {
+  double density = 1000, dt = 1e-3, gamma = 0.01, compressibility = 1e-9;
+};
+void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+            const PpeParameters& pp, std::size_t i, PpeRow& row);
+
+/// Pressure correction of owned fluid particles: u += -(dt/rho) grad P, x += dt * that.
+void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt);
+
+/// Collision model: owned fluid particles closer than `distance` to another particle and
+/// approaching it exchange momentum with restitution e (walls and bodies as infinite mass).
+/// Returns the number of collisions. Velocities of owned particles change; positions move
+/// by the velocity change times dt.
+std::size_t collide(Particles& p, const NeighbourList& nl, double distance, double restitution, double dt);
+
+}  // namespace tsunagi
+
+namespace tsunagi {
+
+/// Paper eq. 15, the pressure interaction term: force on body particle i from the
+/// neighbours j of the other phase (fluid, walls, other bodies):
+///   F_i = -V (d / (Cn n0)) sum_j (P_i + P_j) r_ij w(r_ij) / r_ij^2,   V = l0^d.
+/// The pairwise (P_i + P_j) form is antisymmetric, so the sum over a closed body surface
+/// is a discrete surface integral of P n; Cn = 1 makes it exact for a uniform pressure on a
+/// flat lattice face (docs/numerics.md derives it).
+Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                              std::size_t i, double cn);
+
+/// Paper eq. 14, the velocity change of the pressure correction: F_i = m_i du_i / dt with
+/// du_i = -(dt / rho_i) <grad P>_i, i.e. F_i = -V <grad P>_i.
+Vec3 velocityChangeForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i);
+
+/// Pressure probe: kernel-weighted sums over owned particles with a pressure within re of x
+/// (the caller reduces over ranks and divides).
+struct ProbeSums { double weightedPressure = 0, weight = 0; };
+ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec3& x);
+
+/// Wave gauge: highest owned fluid particle within l0/2 (x) and re (y, 3D) of the gauge
+/// line that is not spray (n > n0/2). Returns -inf when there is none.
+double gaugeTopSurface(const Particles& p, const MpsConstants& c, const Vec3& line);
+
+}  // namespace tsunagi

@@ -1,0 +1,31 @@
+#pragma once
+// Compact (CSR) neighbour lists of the owned particles into all local particles (owned and
+// ghosts), from a bin grid of edge >= cutoff: 27 bins in 3D, 9 in 2D. No communication.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tsunagi/particles.hpp"
+
+namespace tsunagi {
+
+class NeighbourList {
+ public:
+  /// Pairs (i owned, j any, j != i) with |r_j - r_i| < cutoff at the time of the build.
+  void build(const Particles& p, double cutoff, int dimension);
+
+  std::span<const std::uint32_t> of(std::size_t i) const {
+    return {index_.data() + start_[i], index_.data() + start_[i + 1]};
+  }
+  std::size_t numRows() const { return start_.empty() ? 0 : start_.size() - 1; }
+  std::size_t numEntries() const { return index_.size(); }
+  double cutoff() const { return cutoff_; }
+
+ private:
+  std::vector<std::uint64_t> start_;
+  std::vector<std::uint32_t> index_;
+  std::vector<std::uint32_t> binStart_, binOrder_;  // reused between builds
+  double cutoff_ = 0;
+};
+
+}  // namespace tsunagi

@@ -1,0 +1,56 @@
+#pragma once
+// The pressure Poisson equation as a distributed PETSc AIJ matrix with exact preallocation
+// and global indices, solved by CG preconditioned with hypre BoomerAMG. KSP prefix "ppe_":
+// every default below can be overridden from the scene's petsc: block or the command line.
+#include <mpi.h>
+#include <petscksp.h>
+
+#include "tsunagi/petsc_compat.hpp"
+
+#include <string>
+
+#include "tsunagi/halo.hpp"
+#include "tsunagi/mps.hpp"
+#include "tsunagi/profiling.hpp"
+
+namespace tsunagi {
+
+/// Install tsunagi's defaults for the PPE solver into PETSc's options database, without
+/// overriding anything the user already set (command line or scene).
+void setDefaultPpeOptions();
+
+struct PpeResult {
+  PetscInt iterations = 0;
+  double residualNorm = 0, rhsNorm = 0;
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+  bool converged() const { return reason > 0; }
+  std::string reasonText() const;
+};
+
+class PressureSolver {
+ public:
+  explicit PressureSolver(MPI_Comm comm);
+  ~PressureSolver();
+  PressureSolver(const PressureSolver&) = delete;
+  PressureSolver& operator=(const PressureSolver&) = delete;
+
+  /// Assemble rows for every owned particle with ppeRow >= 0, solve with the current
+  /// pressures as initial guess, and write the solution into p.pressure of those particles
+  /// (surface particles get 0). Collective. The caller checks result.converged().
+  PpeResult solve(Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                  const PpeParameters& pp, const RowRange& rows, StageClock* clock = nullptr);
+
+  /// The last assembled matrix (tests: symmetry, comparison with a direct solve).
+  Mat matrix() const { return A_; }
+  Vec rhs() const { return b_; }
+
+ private:
+  MPI_Comm comm_;
+  KSP ksp_ = nullptr;
+  Mat A_ = nullptr;
+  Vec x_ = nullptr, b_ = nullptr;
+  PpeRow row_;
+  PetscInt lastLocal_ = -1, lastGlobal_ = -1;
+};
+
+}  // namespace tsunagi

@@ -1,0 +1,156 @@
+#pragma once
+// The scene as plain data: what a YAML scene file says, validated, in SI units.
+// Every key is documented in docs/scene.md with its unit and default.
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tsunagi/config.hpp"
+#include "tsunagi/vec3.hpp"
+
+namespace tsunagi {
+
+struct Box {
+  Vec3 lo, hi;
+  bool contains(const Vec3& p) const {
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+  }
+};
+
+struct TimeSpec {
+  double end = 0;              // s
+  double dtMax = 1e-3;         // s, the largest step the solver may take
+  double courant = 0.2;        // u dt / l0 limit
+  double outputInterval = 0.05;  // s between particle files and bodies.csv rows
+  double probeInterval = 1e-3;   // s between probes.csv rows
+  double progressInterval = 2.0; // s of wall time between progress lines
+};
+
+struct FluidSpec {
+  double density = 1000;     // kg/m^3
+  double viscosity = 1e-6;   // kinematic, m^2/s
+};
+
+enum class Coupling { Pressure /* paper eq. 15 */, Velocity /* paper eq. 14 */ };
+
+struct MpsSpec {
+  double reRatio = 2.1;            // re / l0
+  double surfaceThreshold = 0.8;   // free surface if N_i < threshold * N0
+  double gamma = 0.01;             // PND-error weight in the PPE source (Tanaka & Masunaga)
+  double compressibility = 1e-9;   // alpha [1/Pa]
+  bool clampNegativePressure = true;
+  Coupling coupling = Coupling::Pressure;
+  double cn = 1.0;                 // PND coefficient of eq. 15 (docs/numerics.md)
+  bool collision = true;           // particle collision model for too-close pairs
+  double collisionDistance = 0.5;  // pairs closer than this * l0 are pushed apart
+  double collisionRestitution = 0.2;
+  double skin = 0.3;               // neighbour-list skin / l0
+  double repartitionImbalance = 1.25;  // repartition when max/mean owned exceeds this
+};
+
+struct DomainSpec {
+  bool given = false;
+  Box box;
+  std::array<bool, 3> periodic{false, false, false};
+};
+
+enum class GeometryType { FluidBox, Tank, SolidBox };
+struct GeometrySpec {
+  GeometryType type;
+  std::string where;   // file:line:col for messages
+  Box box;             // fluid/solid: the box; tank: the inner (wet) region, open top
+  int waveMaker = -1;  // solid box moved by this wave maker
+};
+
+enum class BodyShape { Box, Sphere, Cylinder };
+enum class BodyMotion { Free, Fixed, Prescribed };
+
+/// One interval of a prescribed-motion schedule; applies for t < until.
+struct ScheduleEntry {
+  double until = 0;                  // s
+  bool kinematic = false;            // true: velocity/angularVelocity given; else forces
+  Vec3 force, torque;                // N, N m (added to fluid forces and gravity)
+  Vec3 acceleration, angularAcceleration;  // m/s^2, rad/s^2 (times M, I)
+  Vec3 velocity, angularVelocity;    // m/s, rad/s
+};
+
+struct BodySpec {
+  std::string name;
+  std::string where;
+  BodyShape shape = BodyShape::Box;
+  Vec3 center;        // m, nominal (the particles' own centre of mass is used after generation)
+  Vec3 size;          // box edges, m
+  double radius = 0;  // sphere/cylinder, m
+  double length = 0;  // cylinder, along `axis`
+  int axis = 1;       // cylinder axis 0=x,1=y,2=z
+  double density = 0; // kg/m^3
+  BodyMotion motion = BodyMotion::Free;
+  bool gravity = true;            // gravity acts on a free/prescribed body
+  std::vector<ScheduleEntry> schedule;  // prescribed: after the last entry the body is free
+  bool freeAfterSchedule = true;  // prescribed: after the schedule, move freely (no fluid force if none)
+  Vec3 initialVelocity, initialAngularVelocity;
+};
+
+enum class PaddleLaw { Solitary, Table };
+struct WaveMakerSpec {
+  std::string name;
+  std::string where;
+  Box paddle;            // initial paddle region (solid box), m
+  PaddleLaw law = PaddleLaw::Solitary;
+  double height = 0;     // target wave height H, m
+  double depth = 0;      // still-water depth h, m
+  double start = 0;      // s, time at which the paddle starts
+  std::vector<std::pair<double, double>> table;  // (t, X) for PaddleLaw::Table
+};
+
+enum class ProbeType { Pressure, WaveGauge };
+struct ProbeSpec {
+  std::string name;
+  std::string where;
+  ProbeType type = ProbeType::Pressure;
+  Vec3 position;      // pressure: the point; gauge: x (and y) of the vertical line
+  double window = 0;  // s, moving-average window of a pressure probe (0: instantaneous)
+  double stillLevel = 0;  // m, gauges report z_surface - stillLevel
+};
+
+struct OutputSpec {
+  std::string directory = "out";
+  bool particles = true;
+  bool diagnosticsEveryStep = false;
+  double compressibilityWarning = 0.05;  // warn once when mean |n - n0|/n0 exceeds this
+};
+
+struct CheckpointSpec {
+  long everySteps = 0;         // 0: off
+  double everyWallSeconds = 0; // 0: off
+  int keep = 2;
+};
+
+struct SceneSpec {
+  std::string file;
+  std::string title;
+  int dimension = 3;
+  double spacing = 0;  // l0, m
+  TimeSpec time;
+  FluidSpec fluid;
+  Vec3 gravity{0, 0, -9.81};
+  MpsSpec mps;
+  DomainSpec domain;
+  std::vector<GeometrySpec> geometry;
+  std::vector<BodySpec> bodies;
+  std::vector<WaveMakerSpec> waveMakers;
+  std::vector<ProbeSpec> probes;
+  OutputSpec output;
+  CheckpointSpec checkpoint;
+  std::vector<std::pair<std::string, std::string>> petscOptions;  // "ppe_ksp_rtol" -> "1e-8"
+  std::string text;  // the scene as parsed (overrides applied), stored with outputs
+
+  double influenceRadius() const { return mps.reRatio * spacing; }
+};
+
+/// Read and validate a scene (SceneError with file:line:col on any problem).
+SceneSpec parseScene(const Config& config);
+SceneSpec loadScene(const std::string& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace tsunagi

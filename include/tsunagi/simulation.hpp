@@ -1,0 +1,165 @@
+#pragma once
+// A run: scene -> particles on ranks -> time loop -> outputs. The time step reads like the
+// method (method.md section 2); a scene builds only the stages it needs.
+#include <mpi.h>
+
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tsunagi/domain.hpp"
+#include "tsunagi/mps.hpp"
+#include "tsunagi/particle_io.hpp"
+#include "tsunagi/pressure_solver.hpp"
+#include "tsunagi/profiling.hpp"
+#include "tsunagi/rigid_body.hpp"
+#include "tsunagi/scene.hpp"
+#include "tsunagi/wave_maker.hpp"
+
+namespace tsunagi {
+
+struct RunOptions {
+  std::string outputDirectory;   // overrides output.directory when not empty
+  std::string restart;           // "", "latest" or a checkpoint file
+  bool checkOnly = false;
+  std::vector<std::string> commandLine;  // for provenance
+};
+
+/// Why a run stopped early; the name goes into summary.json's "reason".
+enum class Breakdown { None, NonFinite, VelocityBlowup, PpeDiverged, AllFluidLost, Interrupted };
+const char* breakdownName(Breakdown b);
+
+/// Thrown collectively (every rank) when the run cannot continue.
+class BreakdownError : public std::runtime_error {
+ public:
+  BreakdownError(Breakdown why, const std::string& what) : std::runtime_error(what), why_(why) {}
+  Breakdown why() const { return why_; }
+ private:
+  Breakdown why_;
+};
+
+struct StepDiagnostics {
+  double compressibilityMean = 0, compressibilityMax = 0;  // |n - n0| / n0, interior fluid
+  double divergenceRms = 0;                                // 1/s, after correction
+  double fluidVolume = 0, initialFluidVolume = 0;          // m^d
+  double kineticFluid = 0, potentialFluid = 0;             // J (per unit depth in 2D)
+  double kineticBodies = 0, potentialBodies = 0;
+  double waveMakerWork = 0, prescribedWork = 0;            // J done on the system so far
+  double minDistance = 0;                                  // over l0
+  double maxCourant = 0;
+  double maxSpeed = 0;
+};
+
+class Simulation {
+ public:
+  Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options);
+  ~Simulation();
+  /// Run to the end (or --check). Returns the process exit code; writes summary.json.
+  int run();
+
+  // Accessors for tests.
+  const Particles& particles() const { return p_; }
+  const std::vector<RigidBodyState>& bodies() const { return bodies_; }
+  const MpsConstants& constants() const { return c_; }
+  double time() const { return t_; }
+  long step() const { return step_; }
+  const StepDiagnostics& diagnostics() const { return diag_; }
+  const std::string& outputDirectory() const { return outDir_; }
+  /// One time step (public for tests).
+  void advance();
+  /// Build particles and distribute them (called by the constructor).
+  Domain& domain() { return *domain_; }
+
+ private:
+  // Stages of a step, in the order of the method.
+  double chooseTimeStep() const;
+  void predict(double dt);
+  void numberDensityAndSurface();
+  void solvePressure(double dt);
+  void bodyForces();
+  void correct(double dt);
+  void integrateBodies(double dt);
+  void sampleProbes(double dt);
+  void checkHealth();
+  // Set-up and outputs.
+  void setUpBodies();
+  void computeDiagnostics();
+  void writeOutputs(bool force);
+  void writeParticles();
+  void writeBodiesRows();
+  void writeProbesRow();
+  void writeDiagnosticsRow();
+  void writeSummary(const std::string& status, const std::string& reason, const std::string& message);
+  void printProgress(bool force);
+  void printCheck();
+  void maybeCheckpoint(bool force);
+  void writeCheckpoint();
+  void restoreCheckpoint(const std::string& file);
+  std::string findLatestCheckpoint() const;
+
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  SceneSpec scene_;
+  RunOptions options_;
+  std::string outDir_;
+  MpsConstants c_;
+  Particles p_;
+  std::unique_ptr<Domain> domain_;
+  std::unique_ptr<PressureSolver> solver_;
+  StageClock clock_;
+  bool hasFluid_ = false;
+  double t_ = 0, lastDt_ = 0;
+  long step_ = 0;
+  bool forceRebuild_ = false;
+
+  std::vector<RigidBodyState> bodies_;
+  std::vector<Eigen::Matrix<double, 6, 1>> bodyLoads_;  // fluid force, torque per body
+  std::vector<PaddleMotion> paddles_;
+  std::vector<std::int32_t> neighbourCount_;
+  std::vector<Vec3> acc_;
+  std::vector<std::uint8_t> isRow_;
+  RowRange ppeRows_;
+
+  // PPE statistics.
+  PpeResult lastPpe_;
+  long ppeSolves_ = 0;
+  double ppeIterationsSum_ = 0;
+  long ppeIterationsMax_ = 0;
+  double ppeResidualMax_ = 0;
+  std::int64_t initialCounts_[4] = {0, 0, 0, 0};
+  std::int64_t initialTotal_ = 0;
+
+  // Probes: moving-average windows of pressure probes (time, value, dt).
+  struct Sample { double t, value, dt; };
+  std::vector<std::deque<Sample>> probeWindows_;
+  std::vector<double> probeValues_;
+
+  StepDiagnostics diag_;
+  struct Peak { double max = 0; double atTime = 0; };
+  Peak peakCompressibility_, peakDivergence_, peakCourant_;
+  double minMinDistance_ = 1e300;
+  double energyInitial_ = 0;
+  bool warnedCompressibility_ = false;
+
+  // Output bookkeeping.
+  std::unique_ptr<XdmfSeries> xdmf_;
+  long outputIndex_ = 0;
+  double nextOutput_ = 0, nextProbe_ = 0;
+  std::ofstream bodiesCsv_, probesCsv_, diagnosticsCsv_;
+  double wallStart_ = 0, lastProgress_ = 0, wallAtRestart_ = 0;
+  long stepsAtStart_ = 0;
+  double tAtStart_ = 0;
+  double particleSteps_ = 0;
+  long checkpointIndex_ = 0;
+  double lastCheckpointWall_ = 0;
+  std::vector<std::string> checkpoints_;
+};
+
+/// Set by the signal handler (SIGTERM, SIGUSR1); polled once per step and agreed across ranks.
+void installSignalHandlers();
+bool interruptRequested();
+
+}  // namespace tsunagi

@@ -1,0 +1,434 @@
+// The time loop. One step, in the order of method.md section 2:
+//   predict -> migrate/halo -> PND and free surface -> assemble and solve the PPE
+//   -> body forces (Allreduce) -> correct -> integrate bodies -> probes -> output.
+#include "tsunagi/simulation.hpp"
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "json.hpp"
+#include "tsunagi/exit_codes.hpp"
+#include "tsunagi/lattice.hpp"
+#include "tsunagi/mpi_check.hpp"
+
+namespace tsunagi {
+namespace fs = std::filesystem;
+
+namespace {
+volatile std::sig_atomic_t gInterrupt = 0;
+extern "C" void onSignal(int) { gInterrupt = 1; }
+
+double wallNow() { return MPI_Wtime(); }
+
+const char* kindName(int k) {
+  static const char* names[] = {"fluid", "wall", "dummy", "rigid"};
+  return names[k];
+}
+
+std::string fmt(double v, int prec = 4) {
+  std::ostringstream s;
+  s << std::setprecision(prec) << v;
+  return s.str();
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  std::ostringstream o;
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 3600) o << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
+  else if (t >= 60) o << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
+  else o << t << "s";
+  return o.str();
+}
+
+/// Write text to path atomically (tmp + rename) from the calling rank.
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!out) throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));
+    out << text;
+    out.flush();
+    if (!out) throw IoError("write to '" + tmp + "' failed: " + std::strerror(errno));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
+}
+
+double peakMemoryMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is KiB on Linux
+}
+}  // namespace
+
+const char* breakdownName(Breakdown b) {
+  switch (b) {
+    case Breakdown::None: return "none";
+    case Breakdown::NonFinite: return "non_finite";
+    case Breakdown::VelocityBlowup: return "velocity_blowup";
+    case Breakdown::PpeDiverged: return "ppe_diverged";
+    case Breakdown::AllFluidLost: return "all_fluid_lost";
+    case Breakdown::Interrupted: return "interrupted";
+  }
+  return "?";
+}
+
+void installSignalHandlers() {
+  std::signal(SIGTERM, onSignal);
+  std::signal(SIGUSR1, onSignal);
+}
+bool interruptRequested() { return gInterrupt != 0; }
+
+Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
+    : comm_(comm), scene_(std::move(scene)), options_(std::move(options)) {
+  TSUNAGI_MPI(MPI_Comm_rank(comm_, &rank_));
+  TSUNAGI_MPI(MPI_Comm_size(comm_, &size_));
+  wallStart_ = wallNow();
+  outDir_ = options_.outputDirectory.empty() ? scene_.output.directory : options_.outputDirectory;
+  c_ = latticeConstants(scene_.dimension, scene_.spacing, scene_.mps.reRatio);
+  for (const auto& g : scene_.geometry) hasFluid_ |= g.type == GeometryType::FluidBox;
+
+  generateParticles(scene_, rank_, size_, p_);
+  domain_ = std::make_unique<Domain>(comm_, simulationDomain(scene_), scene_.domain.periodic, scene_.dimension,
+                                     c_.re, scene_.mps.skin * scene_.spacing, scene_.mps.repartitionImbalance);
+  domain_->distribute(p_);
+
+  long long counts[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < p_.numOwned; ++i) ++counts[static_cast<int>(p_.kind[i])];
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, counts, 4, MPI_LONG_LONG, MPI_SUM, comm_));
+  for (int k = 0; k < 4; ++k) { initialCounts_[k] = counts[k]; initialTotal_ += counts[k]; }
+  if (hasFluid_ && counts[0] == 0)
+    throw SceneError(scene_.file + ": the fluid boxes of 'geometry' hold no particle (are they inside walls or bodies?)");
+  hasFluid_ = counts[0] > 0;
+  diag_.initialFluidVolume = counts[0] * std::pow(scene_.spacing, scene_.dimension);
+
+  setUpBodies();
+  for (const auto& w : scene_.waveMakers) paddles_.emplace_back(w, std::fabs(scene_.gravity.z));
+  probeWindows_.resize(scene_.probes.size());
+  probeValues_.assign(scene_.probes.size(), 0.0);
+  const Box dom = simulationDomain(scene_);
+  for (const auto& pr : scene_.probes) {
+    Vec3 x = pr.position;
+    if (pr.type == ProbeType::WaveGauge) x.z = 0.5 * (dom.lo.z + dom.hi.z);
+    if (!dom.contains(x) && !(scene_.dimension == 2 && x.x >= dom.lo.x && x.x <= dom.hi.x && x.z >= dom.lo.z && x.z <= dom.hi.z))
+      throw SceneError(pr.where + ": probe '" + pr.name + "' lies outside the simulation domain");
+  }
+  if (hasFluid_) {
+    setDefaultPpeOptions();
+    solver_ = std::make_unique<PressureSolver>(comm_);
+  }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::setUpBodies() {
+  const std::size_t nb = scene_.bodies.size();
+  if (nb == 0) return;
+  // Per body: count, sum of arms (3), sum of outer products (9), about the nominal centre.
+  std::vector<double> sums(nb * 13, 0.0);
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
+    if (p_.kind[i] != Kind::Rigid) continue;
+    const int b = p_.group[i];
+    const Vec3 r = p_.position[i] - scene_.bodies[b].center;
+    double* s = &sums[b * 13];
+    s[0] += 1;
+    for (int k = 0; k < 3; ++k) s[1 + k] += r[k];
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) s[4 + 3 * a + k] += r[a] * r[k];
+  }
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm_));
+  const double vol = std::pow(scene_.spacing, scene_.dimension);
+  bodies_.resize(nb);
+  bodyLoads_.assign(nb, Eigen::Matrix<double, 6, 1>::Zero());
+  for (std::size_t b = 0; b < nb; ++b) {
+    const BodySpec& spec = scene_.bodies[b];
+    MassSums ms;
+    ms.count = sums[b * 13];
+    if (ms.count == 0) throw SceneError(spec.where + ": body '" + spec.name + "' holds no particle (smaller than the spacing, or inside a wall?)");
+    for (int k = 0; k < 3; ++k) ms.first[k] = sums[b * 13 + 1 + k];
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) ms.second(a, k) = sums[b * 13 + 4 + 3 * a + k];
+    Vec3 v = spec.initialVelocity, w = spec.initialAngularVelocity;
+    if (spec.motion == BodyMotion::Fixed) v = w = Vec3{};
+    bodies_[b] = makeBody(ms, toEigen(spec.center), spec.density * vol, scene_.spacing, scene_.dimension, v, w);
+  }
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
+    if (p_.kind[i] != Kind::Rigid) continue;
+    const RigidBodyState& b = bodies_[p_.group[i]];
+    p_.offset[i] = p_.position[i] - toVec3(b.x);  // body frame = world frame at t = 0
+    p_.velocity[i] = toVec3(b.v + b.omega.cross(toEigen(p_.offset[i])));
+  }
+  forceRebuild_ = true;  // ghosts must see the offsets and velocities
+}
+
+double Simulation::chooseTimeStep() const {
+  // Courant limit on the predicted velocity: (u_max + |g| dt) dt <= C l0, solved for dt;
+  // viscous limit dt <= 0.2 l0^2 / nu; never above the scene's dt_max.
+  double umax = 0;
+  for (std::size_t i = 0; i < p_.numOwned; ++i)
+    if (p_.kind[i] == Kind::Fluid || p_.kind[i] == Kind::Rigid) umax = std::max(umax, norm(p_.velocity[i]));
+  for (const auto& pm : paddles_) umax = std::max(umax, std::fabs(pm.velocity()));
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &umax, 1, MPI_DOUBLE, MPI_MAX, comm_));
+  const double l0 = scene_.spacing, C = scene_.time.courant, g = norm(scene_.gravity);
+  double dt = scene_.time.dtMax;
+  if (g > 0) dt = std::min(dt, (-umax + std::sqrt(umax * umax + 4 * g * C * l0)) / (2 * g));
+  else if (umax > 0) dt = std::min(dt, C * l0 / umax);
+  if (hasFluid_ && scene_.fluid.viscosity > 0) dt = std::min(dt, 0.2 * l0 * l0 / scene_.fluid.viscosity);
+  // Land exactly on the end time and on schedule boundaries of prescribed bodies.
+  std::vector<double> marks{scene_.time.end};
+  for (const auto& b : scene_.bodies)
+    for (const auto& e : b.schedule) marks.push_back(e.until);
+  for (const double m : marks) {
+    const double left = m - t_;
+    if (left > 1e-12 && dt > left - 1e-9 * dt) dt = left;
+  }
+  return dt;
+}
+
+void Simulation::advance() {
+  const double dt = chooseTimeStep();
+  lastDt_ = dt;
+  {
+    StageScope s(clock_, Stage::Neighbours);
+    domain_->refresh(p_, kPosition | kVelocity, forceRebuild_);
+    forceRebuild_ = false;
+  }
+  predict(dt);
+  {
+    StageScope s(clock_, Stage::Neighbours);
+    domain_->refresh(p_, kPosition | kVelocity);
+  }
+  if (hasFluid_) {
+    numberDensityAndSurface();
+    solvePressure(dt);
+    if (!bodies_.empty()) bodyForces();
+    correct(dt);
+  }
+  if (!bodies_.empty()) integrateBodies(dt);
+  t_ += dt;
+  ++step_;
+  particleSteps_ += static_cast<double>(domain_->stats().globalOwned);
+  checkHealth();
+  if (!scene_.probes.empty()) sampleProbes(dt);
+}
+
+void Simulation::predict(double dt) {
+  StageScope s(clock_, Stage::Predict);
+  for (auto& pm : paddles_) pm.advanceTo(t_ + dt);
+  if (hasFluid_) viscousAcceleration(p_, domain_->neighbours(), c_, scene_.fluid.viscosity, acc_);
+  const Vec3 g = scene_.gravity;
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
+    switch (p_.kind[i]) {
+      case Kind::Fluid:
+        p_.velocity[i] += (acc_[i] + g) * dt;
+        p_.position[i] += p_.velocity[i] * dt;
+        break;
+      case Kind::Rigid: {
+        // Body particles are predicted as if fluid (gravity only); the body update places
+        // them rigidly afterwards.
+        const BodySpec& spec = scene_.bodies[p_.group[i]];
+        if (spec.motion == BodyMotion::Fixed) break;
+        if (spec.gravity) p_.velocity[i] += g * dt;
+        p_.position[i] += p_.velocity[i] * dt;
+        break;
+      }
+      case Kind::Wall:
+      case Kind::Dummy:
+        if (p_.group[i] >= 0) {  // paddle of a wave maker
+          const PaddleMotion& pm = paddles_[p_.group[i]];
+          p_.position[i] = p_.offset[i] + Vec3{pm.displacement(), 0, 0};
+          p_.velocity[i] = Vec3{pm.velocity(), 0, 0};
+        }
+        break;
+    }
+  }
+}
+
+void Simulation::numberDensityAndSurface() {
+  StageScope s(clock_, Stage::NumberDensity);
+  numberDensity(p_, domain_->neighbours(), c_, neighbourCount_);
+  markFreeSurface(p_, neighbourCount_, c_, scene_.mps.surfaceThreshold);
+  isRow_.assign(p_.numOwned, 0);
+  for (std::size_t i = 0; i < p_.numOwned; ++i) isRow_[i] = hasPressure(p_.kind[i]) && !p_.surface[i];
+  const RowRange rows = numberRows(comm_, p_, isRow_);
+  domain_->forward(p_, kPpeRow);
+  ppeRows_ = rows;
+}
+
+void Simulation::solvePressure(double dt) {
+  PpeParameters pp{scene_.fluid.density, dt, scene_.mps.gamma, scene_.mps.compressibility};
+  lastPpe_ = solver_->solve(p_, domain_->neighbours(), c_, pp, ppeRows_, &clock_);
+  if (!lastPpe_.converged()) {
+    std::ostringstream m;
+    m << "the pressure Poisson equation did not converge at step " << step_ + 1 << ", t = " << t_ + dt
+      << " s: " << lastPpe_.reasonText() << " after " << lastPpe_.iterations << " iterations (residual "
+      << lastPpe_.residualNorm << ", right-hand side " << lastPpe_.rhsNorm << ")";
+    throw BreakdownError(Breakdown::PpeDiverged, m.str());
+  }
+  ++ppeSolves_;
+  ppeIterationsSum_ += static_cast<double>(lastPpe_.iterations);
+  ppeIterationsMax_ = std::max<long>(ppeIterationsMax_, lastPpe_.iterations);
+  const double rel = lastPpe_.rhsNorm > 0 ? lastPpe_.residualNorm / lastPpe_.rhsNorm : 0.0;
+  ppeResidualMax_ = std::max(ppeResidualMax_, rel);
+  if (scene_.mps.clampNegativePressure)
+    for (std::size_t i = 0; i < p_.numOwned; ++i) p_.pressure[i] = std::max(0.0, p_.pressure[i]);
+  StageScope s(clock_, Stage::Neighbours);
+  domain_->forward(p_, kPressure);
+}
+
+void Simulation::bodyForces() {
+  StageScope s(clock_, Stage::Bodies);
+  const std::size_t nb = bodies_.size();
+  std::vector<double> loads(6 * nb, 0.0);
+  std::vector<Eigen::Matrix3d> rot(nb);
+  for (std::size_t b = 0; b < nb; ++b) rot[b] = bodies_[b].rotation();
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
+    if (p_.kind[i] != Kind::Rigid) continue;
+    const int b = p_.group[i];
+    const Vec3 f = scene_.mps.coupling == Coupling::Pressure
+                       ? pressureInteractionForce(p_, domain_->neighbours(), c_, i, scene_.mps.cn)
+                       : velocityChangeForce(p_, domain_->neighbours(), c_, i);
+    const Vec3 arm = toVec3(rot[b] * toEigen(p_.offset[i]));
+    const Vec3 tau = cross(arm, f);
+    for (int k = 0; k < 3; ++k) { loads[6 * b + k] += f[k]; loads[6 * b + 3 + k] += tau[k]; }
+  }
+  // One reduction for all bodies: every rank then integrates the same numbers.
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, loads.data(), static_cast<int>(loads.size()), MPI_DOUBLE, MPI_SUM, comm_));
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (int k = 0; k < 3; ++k) {
+      bodies_[b].fluidForce[k] = loads[6 * b + k];
+      bodies_[b].fluidTorque[k] = loads[6 * b + 3 + k];
+    }
+  }
+}
+
+void Simulation::correct(double dt) {
+  StageScope s(clock_, Stage::Correct);
+  correctFluid(p_, domain_->neighbours(), c_, scene_.fluid.density, dt);
+  if (scene_.mps.collision)
+    collide(p_, domain_->neighbours(), scene_.mps.collisionDistance * scene_.spacing, scene_.mps.collisionRestitution, dt);
+}
+
+void Simulation::integrateBodies(double dt) {
+  StageScope s(clock_, Stage::Bodies);
+  const Eigen::Vector3d g = toEigen(scene_.gravity);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const BodySpec& spec = scene_.bodies[b];
+    RigidBodyState& body = bodies_[b];
+    if (!hasFluid_) { body.fluidForce.setZero(); body.fluidTorque.setZero(); }
+    if (spec.motion == BodyMotion::Fixed) continue;
+    BodyLoads loads;
+    loads.force = body.fluidForce + (spec.gravity ? Eigen::Vector3d(body.mass * g) : Eigen::Vector3d::Zero());
+    loads.torque = body.fluidTorque;
+    const ScheduleEntry* e = spec.motion == BodyMotion::Prescribed ? scheduleAt(spec, t_) : nullptr;
+    const double energyBefore = body.kineticEnergy();
+    if (e && e->kinematic) {
+      advanceBodyKinematic(body, toEigen(e->velocity), toEigen(e->angularVelocity), dt, scene_.dimension);
+    } else {
+      if (e) {
+        loads.force += toEigen(e->force) + body.mass * toEigen(e->acceleration);
+        loads.torque += toEigen(e->torque) + body.inertia() * toEigen(e->angularAcceleration);
+      }
+      advanceBody(body, loads, dt, scene_.dimension);
+    }
+    if (e) diag_.prescribedWork += body.kineticEnergy() - energyBefore;  // work of the schedule (in vacuum)
+  }
+  std::vector<Eigen::Matrix3d> rot(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) rot[b] = bodies_[b].rotation();
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
+    if (p_.kind[i] != Kind::Rigid) continue;
+    const RigidBodyState& body = bodies_[p_.group[i]];
+    const Eigen::Vector3d arm = rot[p_.group[i]] * toEigen(p_.offset[i]);
+    p_.position[i] = toVec3(body.x + arm);
+    p_.velocity[i] = toVec3(body.v + body.omega.cross(arm));
+  }
+}
+
+void Simulation::sampleProbes(double dt) {
+  StageScope s(clock_, Stage::Probes);
+  const std::size_t n = scene_.probes.size();
+  std::vector<double> sums(2 * n, 0.0), tops(n, -INFINITY);
+  for (std::size_t k = 0; k < n; ++k) {
+    const ProbeSpec& pr = scene_.probes[k];
+    if (pr.type == ProbeType::Pressure) {
+      const ProbeSums ps = pressureProbeSums(p_, c_, pr.position);
+      sums[2 * k] = ps.weightedPressure;
+      sums[2 * k + 1] = ps.weight;
+    } else {
+      tops[k] = gaugeTopSurface(p_, c_, pr.position);
+    }
+  }
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm_));
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, tops.data(), static_cast<int>(tops.size()), MPI_DOUBLE, MPI_MAX, comm_));
+  for (std::size_t k = 0; k < n; ++k) {
+    const ProbeSpec& pr = scene_.probes[k];
+    double value;
+    if (pr.type == ProbeType::Pressure) value = sums[2 * k + 1] > 0 ? sums[2 * k] / sums[2 * k + 1] : 0.0;
+    else value = std::isfinite(tops[k]) ? tops[k] + 0.5 * scene_.spacing - pr.stillLevel : NAN;
+    auto& win = probeWindows_[k];
+    win.push_back({t_, value, dt});
+    if (pr.window <= 0) {
+      while (win.size() > 1) win.pop_front();
+      probeValues_[k] = value;
+      continue;
+    }
+    while (!win.empty() && win.front().t <= t_ - pr.window + 1e-12) win.pop_front();
+    double acc = 0, span = 0;
+    for (const Sample& smp : win) { acc += smp.value * smp.dt; span += smp.dt; }
+    probeValues_[k] = span > 0 ? acc / span : value;
+  }
+}
+
+void Simulation::checkHealth() {
+  // Local check, then agreement: the lowest rank that found a problem tells everyone.
+  int code = 0;
+  std::string message;
+  const double limit = std::max(10.0, 20.0 * std::sqrt(norm(scene_.gravity) * (simulationDomain(scene_).hi.z - simulationDomain(scene_).lo.z)));
+  for (std::size_t i = 0; i < p_.numOwned && code == 0; ++i) {
+    const Vec3& x = p_.position[i];
+    const Vec3& v = p_.velocity[i];
+    std::ostringstream m;
+    if (!std::isfinite(x.x + x.y + x.z) || !std::isfinite(v.x + v.y + v.z) || !std::isfinite(p_.pressure[i])) {
+      code = static_cast<int>(Breakdown::NonFinite);
+      m << "a non-finite value (NaN or Inf) in particle " << p_.id[i] << " (" << kindName(static_cast<int>(p_.kind[i]))
+        << ") on rank " << rank_;
+    } else if (norm(v) > limit) {
+      code = static_cast<int>(Breakdown::VelocityBlowup);
+      m << "particle " << p_.id[i] << " (" << kindName(static_cast<int>(p_.kind[i])) << ") on rank " << rank_
+        << " reached " << norm(v) << " m/s (limit " << limit << " m/s)";
+    } else {
+      continue;
+    }
+    m << " at (" << x.x << ", " << x.y << ", " << x.z << ") m, step " << step_ << ", t = " << t_ << " s";
+    message = m.str();
+  }
+  int worst = code;
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_INT, MPI_MAX, comm_));
+  if (worst == 0) {
+    const auto& st = domain_->stats();
+    if (hasFluid_ && initialCounts_[0] > 0 && st.removedFluid >= initialCounts_[0])
+      throw BreakdownError(Breakdown::AllFluidLost, "every fluid particle has left the domain by t = " + std::to_string(t_) + " s");
+    return;
+  }
+  int reporter = code == worst ? rank_ : size_;
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &reporter, 1, MPI_INT, MPI_MIN, comm_));
+  int len = static_cast<int>(message.size());
+  TSUNAGI_MPI(MPI_Bcast(&len, 1, MPI_INT, reporter, comm_));
+  message.resize(static_cast<std::size_t>(len));
+  TSUNAGI_MPI(MPI_Bcast(message.data(), len, MPI_CHAR, reporter, comm_));
+  throw BreakdownError(static_cast<Breakdown>(worst), message);
+}
+
+}  // namespace tsunagi

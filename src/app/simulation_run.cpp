@@ -1,0 +1,419 @@
+// The run loop, --check, checkpoints and restart.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "tsunagi/exit_codes.hpp"
+#include "tsunagi/lattice.hpp"
+#include "tsunagi/mpi_check.hpp"
+#include "tsunagi/simulation.hpp"
+
+namespace tsunagi {
+namespace fs = std::filesystem;
+
+namespace {
+std::string fingerprint(const SceneSpec& s, const std::int64_t counts[4]) {
+  std::ostringstream f;
+  f << "d" << s.dimension << " l0=" << std::setprecision(12) << s.spacing;
+  for (int k = 0; k < 4; ++k) f << " n" << k << "=" << counts[k];
+  for (const auto& b : s.bodies) f << " body:" << b.name;
+  return f.str();
+}
+
+/// Keep the rows of a CSV whose first column is <= t (restart: the rows after the
+/// checkpoint will be written again).
+void truncateCsvAfter(const std::string& path, double t) {
+  std::ifstream in(path);
+  if (!in) return;
+  std::ostringstream kept;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) { kept << line << '\n'; header = false; continue; }
+    const double rowTime = std::strtod(line.c_str(), nullptr);
+    if (rowTime <= t + 1e-12) kept << line << '\n';
+  }
+  in.close();
+  const std::string tmp = path + ".tmp";
+  { std::ofstream out(tmp, std::ios::trunc); out << kept.str(); if (!out) throw IoError("cannot rewrite '" + path + "'"); }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw IoError("cannot rename '" + tmp + "'");
+}
+}  // namespace
+
+void Simulation::printCheck() {
+  std::vector<long long> owned(static_cast<std::size_t>(size_)), ghosts(static_cast<std::size_t>(size_));
+  long long mine = static_cast<long long>(p_.numOwned), myGhosts = static_cast<long long>(p_.numGhosts());
+  TSUNAGI_MPI(MPI_Gather(&mine, 1, MPI_LONG_LONG, owned.data(), 1, MPI_LONG_LONG, 0, comm_));
+  TSUNAGI_MPI(MPI_Gather(&myGhosts, 1, MPI_LONG_LONG, ghosts.data(), 1, MPI_LONG_LONG, 0, comm_));
+  if (rank_ != 0) return;
+  std::cout << "scene " << scene_.file << " is valid";
+  if (!scene_.title.empty()) std::cout << ": " << scene_.title;
+  std::cout << "\n  dimension " << scene_.dimension << ", spacing l0 = " << scene_.spacing << " m, re = " << c_.re
+            << " m, n0 = " << c_.n0 << ", N0 = " << c_.N0 << ", lambda = " << c_.lambda << " m^2\n  particles:";
+  static const char* names[] = {"fluid", "wall", "dummy", "rigid"};
+  for (int k = 0; k < 4; ++k) std::cout << " " << names[k] << " " << initialCounts_[k];
+  std::cout << " (total " << initialTotal_ << ")\n";
+  for (int r = 0; r < size_; ++r) std::cout << "  rank " << r << ": " << owned[r] << " owned, " << ghosts[r] << " ghosts\n";
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    std::cout << "  body '" << scene_.bodies[b].name << "': mass " << bodies_[b].mass << " kg, centre of mass ("
+              << bodies_[b].x.x() << ", " << bodies_[b].x.y() << ", " << bodies_[b].x.z() << ") m\n";
+  // Memory: particle fields and ghosts, neighbour lists (N0 (1+skin)^d entries), and the
+  // PPE (about N0+1 nonzeros a row, AMG hierarchy about twice the matrix).
+  const double perParticle = static_cast<double>(Particles::bytesPerParticle(kAllFields));
+  const double nbrs = c_.N0 * std::pow(1 + scene_.mps.skin / scene_.mps.reRatio, scene_.dimension) * 4.0;
+  const double ppe = hasFluid_ ? (c_.N0 + 1) * 12.0 * 3.0 : 0.0;
+  const double bytes = initialTotal_ * (perParticle * 1.5 + nbrs + ppe);
+  std::cout << "  memory estimate: " << std::setprecision(3) << bytes / (1024.0 * 1024.0) << " MiB in all ("
+            << std::setprecision(4) << bytes / std::max<std::int64_t>(1, initialTotal_) << " bytes per particle)\n";
+  std::cout << "  stages: " << (hasFluid_ ? "fluid (PND, PPE, correction) " : "") << (bodies_.empty() ? "" : "bodies ")
+            << (paddles_.empty() ? "" : "wave makers ") << (scene_.probes.empty() ? "" : "probes") << "\n";
+}
+
+int Simulation::run() {
+  if (options_.checkOnly) {
+    printCheck();
+    return kExitSuccess;
+  }
+  // Output directory: created by rank 0, agreed by all.
+  int ok = 1;
+  std::string why;
+  if (rank_ == 0) {
+    std::error_code ec;
+    fs::create_directories(outDir_, ec);
+    const std::string probe = outDir_ + "/.tsunagi_write_test";
+    std::FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+    if (!f) { ok = 0; why = "cannot write to the output directory '" + outDir_ + "': " + (ec ? ec.message() : std::strerror(errno)); }
+    else { std::fclose(f); std::remove(probe.c_str()); }
+  }
+  TSUNAGI_MPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm_));
+  if (!ok) {
+    if (rank_ == 0) std::cerr << "tsunagi: error: " << why << "\n";
+    return kExitIo;
+  }
+  xdmf_ = std::make_unique<XdmfSeries>(outDir_);
+  const bool restarting = !options_.restart.empty();
+  try {
+    if (restarting) {
+      std::string file = options_.restart;
+      if (file == "latest") file = findLatestCheckpoint();
+      restoreCheckpoint(file);
+    }
+  } catch (const IoError& e) {
+    if (rank_ == 0) std::cerr << "tsunagi: error: " << e.what() << "\n";
+    return kExitIo;
+  }
+  if (rank_ == 0) {
+    auto open = [&](std::ofstream& s, const std::string& name, const std::string& header) {
+      const std::string path = outDir_ + "/" + name;
+      if (restarting && fs::exists(path)) {
+        truncateCsvAfter(path, t_);
+        s.open(path, std::ios::app);
+      } else {
+        s.open(path, std::ios::trunc);
+        s << header << '\n';
+      }
+    };
+    if (!bodies_.empty())
+      open(bodiesCsv_, "bodies.csv", "time,body,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz");
+    if (!scene_.probes.empty()) {
+      std::string h = "time";
+      for (const auto& pr : scene_.probes) h += "," + pr.name;
+      open(probesCsv_, "probes.csv", h);
+    }
+    open(diagnosticsCsv_, "diagnostics.csv",
+         "time,wall_time_s,step,dt,compressibility_mean,compressibility_max,divergence_rms,ppe_iterations,"
+         "ppe_relative_residual,fluid_volume,fluid_volume_error,kinetic_fluid,potential_fluid,kinetic_bodies,"
+         "potential_bodies,energy_total,wave_maker_work,prescribed_work,min_distance_over_l0,max_courant,"
+         "particles_removed,imbalance,ghost_fraction");
+    std::cout << "tsunagi " << (restarting ? "restarting" : "running") << " " << scene_.file << " on " << size_
+              << " rank" << (size_ > 1 ? "s" : "") << ": " << initialTotal_ << " particles, t = " << t_ << " -> "
+              << scene_.time.end << " s, output in " << outDir_ << "/\n" << std::flush;
+  }
+  stepsAtStart_ = step_;
+  tAtStart_ = t_;
+  std::string status = "completed", reason = "none", message;
+  int code = kExitSuccess;
+  try {
+    if (!restarting) {
+      computeDiagnostics();
+      energyInitial_ = diag_.kineticFluid + diag_.potentialFluid + diag_.kineticBodies + diag_.potentialBodies;
+      if (!scene_.probes.empty()) sampleProbes(0.0);
+      writeOutputs(true);
+    }
+    lastCheckpointWall_ = MPI_Wtime();
+    while (t_ < scene_.time.end - 1e-12) {
+      advance();
+      writeOutputs(false);
+      printProgress(false);
+      int stop = interruptRequested() ? 1 : 0;
+      TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, comm_));
+      if (stop) {
+        maybeCheckpoint(true);
+        throw BreakdownError(Breakdown::Interrupted, "interrupted by a signal at step " + std::to_string(step_) +
+                                                         ", t = " + std::to_string(t_) + " s; a checkpoint was written: "
+                                                         "rerun with --restart latest");
+      }
+      maybeCheckpoint(false);
+    }
+    writeOutputs(true);
+    printProgress(true);
+  } catch (const BreakdownError& e) {
+    status = e.why() == Breakdown::Interrupted ? "interrupted" : "failed";
+    reason = breakdownName(e.why());
+    message = e.what();
+    code = e.why() == Breakdown::Interrupted ? kExitInterrupted : kExitBreakdown;
+    if (rank_ == 0) std::cerr << "tsunagi: " << (code == kExitInterrupted ? "" : "numerical breakdown: ") << message << "\n"
+                              << "  the last good output is kept in " << outDir_ << "/\n";
+  } catch (const IoError& e) {
+    status = "failed";
+    reason = "io_error";
+    message = e.what();
+    code = kExitIo;
+    if (rank_ == 0) std::cerr << "tsunagi: error: " << message << "\n  earlier outputs in " << outDir_ << "/ are intact\n";
+  }
+  try {
+    writeSummary(status, reason, message);
+  } catch (const IoError& e) {
+    if (rank_ == 0) std::cerr << "tsunagi: error: " << e.what() << "\n";
+    if (code == kExitSuccess) code = kExitIo;
+  }
+  if (rank_ == 0 && code == kExitSuccess) {
+    const double wall = MPI_Wtime() - wallStart_;
+    std::cout << "done: " << step_ - stepsAtStart_ << " steps to t = " << t_ << " s in " << std::setprecision(3) << wall
+              << " s wall; PPE " << std::setprecision(3) << (ppeSolves_ ? ppeIterationsSum_ / ppeSolves_ : 0.0)
+              << " iterations on average (max " << ppeIterationsMax_ << ")\n"
+              << "results: " << outDir_ << "/summary.json, diagnostics.csv"
+              << (bodies_.empty() ? "" : ", bodies.csv") << (scene_.probes.empty() ? "" : ", probes.csv") << "\n";
+    if (scene_.output.particles)
+      std::cout << "open in ParaView: paraview " << outDir_ << "/particles.xmf   (choose the XDMF Reader; "
+                << "colour by pressure, Points representation)\n";
+  }
+  return code;
+}
+
+void Simulation::maybeCheckpoint(bool force) {
+  const auto& ck = scene_.checkpoint;
+  bool due = force;
+  if (ck.everySteps > 0 && step_ % ck.everySteps == 0) due = true;
+  if (ck.everyWallSeconds > 0) {
+    int wallDue = MPI_Wtime() - lastCheckpointWall_ >= ck.everyWallSeconds ? 1 : 0;
+    TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &wallDue, 1, MPI_INT, MPI_MAX, comm_));  // rank clocks differ
+    due |= wallDue != 0;
+  }
+  if (!due) return;
+  writeCheckpoint();
+  lastCheckpointWall_ = MPI_Wtime();
+}
+
+void Simulation::writeCheckpoint() {
+  StageScope s(clock_, Stage::Output);
+  char name[64];
+  std::snprintf(name, sizeof name, "checkpoint_%09ld.h5", step_);
+  const std::string path = outDir_ + "/" + name;
+  const std::size_t n = p_.numOwned;
+  std::vector<std::uint8_t> kind(n);
+  for (std::size_t i = 0; i < n; ++i) kind[i] = static_cast<std::uint8_t>(p_.kind[i]);
+  std::vector<FieldView> fields = {
+      {"position", FieldView::Type::Float64, 3, p_.position.data()},
+      {"id", FieldView::Type::Int64, 1, p_.id.data()},
+      {"kind", FieldView::Type::UInt8, 1, kind.data()},
+      {"group", FieldView::Type::Int32, 1, p_.group.data()},
+      {"velocity", FieldView::Type::Float64, 3, p_.velocity.data()},
+      {"pressure", FieldView::Type::Float64, 1, p_.pressure.data()},
+      {"offset", FieldView::Type::Float64, 3, p_.offset.data()},
+  };
+  FileAttributes attrs;
+  attrs.reals = {{"time", t_}, {"last_dt", lastDt_}, {"next_output", nextOutput_}, {"next_probe", nextProbe_},
+                 {"wall_time_s", MPI_Wtime() - wallStart_ + wallAtRestart_}, {"ppe_iterations_sum", ppeIterationsSum_},
+                 {"energy_initial", energyInitial_}, {"wave_maker_work", diag_.waveMakerWork},
+                 {"prescribed_work", diag_.prescribedWork}};
+  attrs.integers = {{"step", step_}, {"ranks", size_}, {"output_index", outputIndex_}, {"ppe_solves", ppeSolves_},
+                    {"ppe_iterations_max", ppeIterationsMax_},
+                    {"removed_fluid", domain_->stats().removedFluid}, {"removed_other", domain_->stats().removedOther}};
+  attrs.strings = {{"fingerprint", fingerprint(scene_, initialCounts_)}, {"scene", scene_.text}};
+  writeParticleFile(comm_, path, n, fields, attrs);
+
+  // Replicated state, from rank 0: per-rank counts, partition, bodies, paddles, probe windows.
+  long long mine = static_cast<long long>(n);
+  std::vector<long long> counts(static_cast<std::size_t>(size_));
+  TSUNAGI_MPI(MPI_Allgather(&mine, 1, MPI_LONG_LONG, counts.data(), 1, MPI_LONG_LONG, comm_));
+  std::vector<std::int64_t> rankCounts(counts.begin(), counts.end());
+  const auto& owners = domain_->decomposition().owners();
+  std::vector<std::int64_t> partition(owners.begin(), owners.end());
+  std::vector<double> bodyState;
+  for (const auto& b : bodies_) {
+    const double v[] = {b.x.x(), b.x.y(), b.x.z(), b.q.w(), b.q.x(), b.q.y(), b.q.z(),
+                        b.momentum.x(), b.momentum.y(), b.momentum.z(), b.angularMomentum.x(), b.angularMomentum.y(),
+                        b.angularMomentum.z(), b.v.x(), b.v.y(), b.v.z(), b.omega.x(), b.omega.y(), b.omega.z(),
+                        b.fluidForce.x(), b.fluidForce.y(), b.fluidForce.z(), b.fluidTorque.x(), b.fluidTorque.y(),
+                        b.fluidTorque.z()};
+    bodyState.insert(bodyState.end(), std::begin(v), std::end(v));
+  }
+  std::vector<double> paddleState;
+  for (const auto& pm : paddles_) { paddleState.push_back(pm.time()); paddleState.push_back(pm.displacement()); paddleState.push_back(pm.velocity()); }
+  std::vector<double> windows;  // per probe: count, then (t, value, dt) triples
+  for (const auto& w : probeWindows_) {
+    windows.push_back(static_cast<double>(w.size()));
+    for (const Sample& smp : w) { windows.push_back(smp.t); windows.push_back(smp.value); windows.push_back(smp.dt); }
+  }
+  writeArrays(comm_, path,
+              {{"bodies", bodyState}, {"paddles", paddleState}, {"probe_windows", windows}, {"probe_values", probeValues_}},
+              {{"rank_counts", rankCounts}, {"partition", partition}});
+  writeArrays(comm_, path, {}, {{"complete", {1}}});  // written last: the file is whole
+  forceRebuild_ = true;  // the straight run rebuilds here as a restarted one will: bit-identical continuation
+  checkpoints_.push_back(path);
+  if (rank_ == 0) {
+    while (static_cast<int>(checkpoints_.size()) > scene_.checkpoint.keep) {
+      std::remove(checkpoints_.front().c_str());
+      checkpoints_.erase(checkpoints_.begin());
+    }
+    std::cout << "checkpoint " << path << " (step " << step_ << ", t = " << t_ << " s)\n" << std::flush;
+  }
+}
+
+std::string Simulation::findLatestCheckpoint() const {
+  std::string best;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(outDir_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("checkpoint_", 0) != 0 || e.path().extension() != ".h5") continue;
+    if (name > fs::path(best).filename().string()) {
+      // Only complete checkpoints count.
+      try {
+        std::vector<std::int64_t> mark;
+        readArray(comm_, e.path().string(), "complete", mark);
+        if (!mark.empty() && mark[0] == 1) best = e.path().string();
+      } catch (const IoError&) {
+      }
+    }
+  }
+  if (best.empty()) throw IoError("--restart latest: no complete checkpoint in '" + outDir_ + "'");
+  return best;
+}
+
+void Simulation::restoreCheckpoint(const std::string& file) {
+  std::vector<std::int64_t> mark;
+  try {
+    readArray(comm_, file, "complete", mark);
+  } catch (const IoError& e) {
+    throw IoError("checkpoint '" + file + "' is incomplete or unreadable: " + e.what());
+  }
+  if (mark.empty() || mark[0] != 1) throw IoError("checkpoint '" + file + "' is incomplete (no completion mark)");
+  const FileAttributes attrs = readAttributes(comm_, file);
+  auto real = [&](const std::string& k) {
+    for (const auto& [n, v] : attrs.reals) if (n == k) return v;
+    throw IoError("checkpoint '" + file + "' lacks attribute '" + k + "'");
+  };
+  auto integer = [&](const std::string& k) {
+    for (const auto& [n, v] : attrs.integers) if (n == k) return v;
+    throw IoError("checkpoint '" + file + "' lacks attribute '" + k + "'");
+  };
+  std::string fp;
+  for (const auto& [n, v] : attrs.strings) if (n == "fingerprint") fp = v;
+  if (fp != fingerprint(scene_, initialCounts_))
+    throw IoError("checkpoint '" + file + "' belongs to another scene (it has '" + fp + "', this scene has '" +
+                  fingerprint(scene_, initialCounts_) + "')");
+  std::vector<std::int64_t> rankCounts, partition;
+  readArray(comm_, file, "rank_counts", rankCounts);
+  readArray(comm_, file, "partition", partition);
+  const bool sameRanks = static_cast<int>(rankCounts.size()) == size_ &&
+                         static_cast<long>(partition.size()) == domain_->decomposition().numBlocks();
+  ReadSegment seg;
+  const std::uint64_t total = particleCount(comm_, file);
+  if (sameRanks) {
+    for (int r = 0; r < rank_; ++r) seg.offset += static_cast<std::uint64_t>(rankCounts[r]);
+    seg.count = static_cast<std::uint64_t>(rankCounts[rank_]);
+  } else {
+    seg.offset = total * rank_ / size_;
+    seg.count = total * (rank_ + 1) / size_ - seg.offset;
+  }
+  std::vector<double> pos, vel, pres, off;
+  std::vector<std::int64_t> ids, kinds, groups;
+  readField(comm_, file, "position", seg, 3, pos);
+  readField(comm_, file, "velocity", seg, 3, vel);
+  readField(comm_, file, "pressure", seg, 1, pres);
+  readField(comm_, file, "offset", seg, 3, off);
+  readField(comm_, file, "id", seg, 1, ids);
+  readField(comm_, file, "kind", seg, 1, kinds);
+  readField(comm_, file, "group", seg, 1, groups);
+  p_ = Particles{};
+  for (std::size_t i = 0; i < seg.count; ++i) {
+    const std::size_t k = p_.append(ids[i], static_cast<Kind>(kinds[i]), static_cast<std::int32_t>(groups[i]),
+                                    {pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]}, {vel[3 * i], vel[3 * i + 1], vel[3 * i + 2]});
+    p_.pressure[k] = pres[i];
+    p_.offset[k] = {off[3 * i], off[3 * i + 1], off[3 * i + 2]};
+  }
+  p_.numOwned = p_.size();
+  if (sameRanks) {
+    domain_->decomposition().setOwners(std::vector<int>(partition.begin(), partition.end()));
+    domain_->refresh(p_, kAllFields, true);
+  } else {
+    domain_->distribute(p_);
+  }
+  std::vector<double> bodyState, paddleState, windows, values;
+  readArray(comm_, file, "bodies", bodyState);
+  readArray(comm_, file, "paddles", paddleState);
+  readArray(comm_, file, "probe_windows", windows);
+  readArray(comm_, file, "probe_values", values);
+  if (bodyState.size() != 25 * bodies_.size() || paddleState.size() != 3 * paddles_.size() || values.size() != probeValues_.size())
+    throw IoError("checkpoint '" + file + "' does not match the scene's bodies, wave makers or probes");
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const double* v = &bodyState[25 * b];
+    RigidBodyState& s = bodies_[b];
+    s.x = {v[0], v[1], v[2]};
+    s.q = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+    s.momentum = {v[7], v[8], v[9]};
+    s.angularMomentum = {v[10], v[11], v[12]};
+    s.v = {v[13], v[14], v[15]};
+    s.omega = {v[16], v[17], v[18]};
+    s.fluidForce = {v[19], v[20], v[21]};
+    s.fluidTorque = {v[22], v[23], v[24]};
+  }
+  for (std::size_t w = 0; w < paddles_.size(); ++w) paddles_[w].restore(paddleState[3 * w], paddleState[3 * w + 1], paddleState[3 * w + 2]);
+  std::size_t at = 0;
+  for (auto& w : probeWindows_) {
+    w.clear();
+    const auto count = static_cast<std::size_t>(windows.at(at++));
+    for (std::size_t k = 0; k < count; ++k, at += 3) w.push_back({windows.at(at), windows.at(at + 1), windows.at(at + 2)});
+  }
+  probeValues_ = values;
+  t_ = real("time");
+  lastDt_ = real("last_dt");
+  nextOutput_ = real("next_output");
+  nextProbe_ = real("next_probe");
+  wallAtRestart_ = real("wall_time_s");
+  ppeIterationsSum_ = real("ppe_iterations_sum");
+  energyInitial_ = real("energy_initial");
+  diag_.waveMakerWork = real("wave_maker_work");
+  diag_.prescribedWork = real("prescribed_work");
+  step_ = integer("step");
+  outputIndex_ = integer("output_index");
+  ppeSolves_ = integer("ppe_solves");
+  ppeIterationsMax_ = integer("ppe_iterations_max");
+  forceRebuild_ = false;  // restored above with a rebuild, as the straight run does after a checkpoint
+  // The XDMF index lists the files written before the checkpoint.
+  for (long k = 0; k < outputIndex_; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "particles_%06ld.h5", k);
+    const std::string path = outDir_ + "/" + name;
+    if (!fs::exists(path)) continue;
+    const FileAttributes a = readAttributes(comm_, path);
+    double time = 0;
+    for (const auto& [n, v] : a.reals) if (n == "time") time = v;
+    std::vector<std::uint8_t> u8;
+    std::vector<FieldView> fields = {
+        {"position", FieldView::Type::Float64, 3, nullptr}, {"id", FieldView::Type::Int64, 1, nullptr},
+        {"kind", FieldView::Type::UInt8, 1, nullptr}, {"body", FieldView::Type::Int32, 1, nullptr},
+        {"velocity", FieldView::Type::Float64, 3, nullptr}, {"pressure", FieldView::Type::Float64, 1, nullptr},
+        {"number_density", FieldView::Type::Float64, 1, nullptr}, {"free_surface", FieldView::Type::UInt8, 1, nullptr}};
+    xdmf_->add(time, name, particleCount(comm_, path), fields);
+  }
+  if (rank_ == 0) std::cout << "restored " << file << ": step " << step_ << ", t = " << t_ << " s\n" << std::flush;
+}
+
+}  // namespace tsunagi

@@ -1,0 +1,184 @@
+#include "tsunagi/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tsunagi {
+namespace {
+
+bool active(const SceneSpec& s, int k) { return !(s.dimension == 2 && k == 1); }
+
+/// Chebyshev layer (1, 2, ...) of a point outside the tank's inner box, counting only the
+/// walled directions; 0 when inside. Tanks are open at the top: above the inner box there
+/// is no wall, and walls end at the inner box's top.
+int tankLayer(const SceneSpec& s, const Box& inner, const Vec3& p) {
+  const double l0 = s.spacing;
+  if (p.z > inner.hi.z) return -1;  // above the tank: not part of it
+  int layer = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (!active(s, k) || s.domain.periodic[k]) continue;
+    double out = 0;
+    if (p[k] < inner.lo[k]) out = inner.lo[k] - p[k];
+    if (k != 2 && p[k] > inner.hi[k]) out = p[k] - inner.hi[k];
+    if (out > 0) layer = std::max(layer, static_cast<int>(std::ceil(out / l0 - 1e-9)));
+  }
+  return layer;
+}
+
+/// Layer of a point inside a solid box, counted from its nearest face (1 = outermost);
+/// 0 when outside. Faces along periodic directions do not count.
+int solidLayer(const SceneSpec& s, const Box& b, const Vec3& p) {
+  double depth = std::numeric_limits<double>::max();
+  for (int k = 0; k < 3; ++k) {
+    if (!active(s, k)) continue;
+    if (p[k] < b.lo[k] || p[k] > b.hi[k]) return 0;
+    if (s.domain.periodic[k]) continue;
+    depth = std::min({depth, p[k] - b.lo[k], b.hi[k] - p[k]});
+  }
+  return std::max(1, static_cast<int>(std::ceil(depth / s.spacing - 1e-9)));
+}
+
+bool insideBody(const SceneSpec& s, const BodySpec& b, const Vec3& p) {
+  const Vec3 r = p - b.center;
+  switch (b.shape) {
+    case BodyShape::Box:
+      for (int k = 0; k < 3; ++k)
+        if (active(s, k) && !(r[k] >= -0.5 * b.size[k] - 1e-12 && r[k] < 0.5 * b.size[k] - 1e-12)) return false;
+      return true;
+    case BodyShape::Sphere:
+      return norm2(r) < b.radius * b.radius;
+    case BodyShape::Cylinder: {
+      const int ax = s.dimension == 2 ? 1 : b.axis;
+      double radial = 0;
+      for (int k = 0; k < 3; ++k)
+        if (k != ax && active(s, k)) radial += r[k] * r[k];
+      return radial < b.radius * b.radius && (s.dimension == 2 || std::fabs(r[ax]) < 0.5 * b.length);
+    }
+  }
+  return false;
+}
+
+bool insideHalfOpen(const SceneSpec& s, const Box& b, const Vec3& p) {
+  for (int k = 0; k < 3; ++k)
+    if (active(s, k) && !(p[k] >= b.lo[k] && p[k] < b.hi[k])) return false;
+  return true;
+}
+
+}  // namespace
+
+int wallLayers(const SceneSpec& s) {
+  return 1 + static_cast<int>(std::floor(s.mps.reRatio + 1e-9));
+}
+
+PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
+  const int layers = wallLayers(s);
+  // Solids first: tank walls, solid boxes, paddles. The smallest layer wins where they meet.
+  int best = std::numeric_limits<int>::max();
+  std::int32_t bestGroup = -1;
+  for (const auto& g : s.geometry) {
+    int layer = 0;
+    if (g.type == GeometryType::Tank) layer = tankLayer(s, g.box, p);
+    else if (g.type == GeometryType::SolidBox) layer = solidLayer(s, g.box, p);
+    if (layer > 0 && layer <= layers && layer < best) { best = layer; bestGroup = -1; }
+  }
+  for (std::size_t w = 0; w < s.waveMakers.size(); ++w) {
+    const int layer = solidLayer(s, s.waveMakers[w].paddle, p);
+    if (layer > 0 && layer <= layers && layer <= best) { best = layer; bestGroup = static_cast<std::int32_t>(w); }
+  }
+  if (best != std::numeric_limits<int>::max()) return {true, best == 1 ? Kind::Wall : Kind::Dummy, bestGroup};
+  // A point deep inside a solid is not generated, and nothing else may take its place.
+  for (const auto& g : s.geometry)
+    if (g.type == GeometryType::SolidBox && solidLayer(s, g.box, p) > layers) return {false, Kind::Fluid, -1};
+  for (const auto& w : s.waveMakers)
+    if (solidLayer(s, w.paddle, p) > layers) return {false, Kind::Fluid, -1};
+  for (std::size_t b = 0; b < s.bodies.size(); ++b)
+    if (insideBody(s, s.bodies[b], p)) return {true, Kind::Rigid, static_cast<std::int32_t>(b)};
+  for (const auto& g : s.geometry) {
+    if (g.type != GeometryType::FluidBox || !insideHalfOpen(s, g.box, p)) continue;
+    // Fluid only inside a tank's wet region when the point lies within a tank's walls.
+    bool blocked = false;
+    for (const auto& t : s.geometry)
+      if (t.type == GeometryType::Tank && tankLayer(s, t.box, p) > 0) blocked = true;
+    if (!blocked) return {true, Kind::Fluid, -1};
+  }
+  return {false, Kind::Fluid, -1};
+}
+
+LatticeBox latticeBounds(const SceneSpec& s) {
+  const double l0 = s.spacing;
+  const int layers = wallLayers(s);
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  auto grow = [&](const Box& b, double pad) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], b.lo[k] - pad);
+      hi[k] = std::max(hi[k], b.hi[k] + pad);
+    }
+  };
+  for (const auto& g : s.geometry) grow(g.box, g.type == GeometryType::Tank ? layers * l0 : 0.0);
+  for (const auto& w : s.waveMakers) grow(w.paddle, 0.0);
+  for (const auto& b : s.bodies) {
+    Vec3 half = b.shape == BodyShape::Box ? 0.5 * b.size : Vec3{b.radius, b.radius, b.radius};
+    if (b.shape == BodyShape::Cylinder) half[b.axis] = std::max(b.radius, 0.5 * b.length);
+    grow(Box{b.center - half, b.center + half}, 0.0);
+  }
+  LatticeBox box{};
+  for (int k = 0; k < 3; ++k) {
+    if (!active(s, k)) { box.lo[k] = 0; box.n[k] = 1; continue; }
+    if (s.domain.periodic[k]) {
+      // The periodic direction holds exactly length / l0 points, starting at the domain edge.
+      box.lo[k] = static_cast<std::int64_t>(std::llround(s.domain.box.lo[k] / l0));
+      box.n[k] = static_cast<std::int64_t>(std::llround((s.domain.box.hi[k] - s.domain.box.lo[k]) / l0));
+      continue;
+    }
+    box.lo[k] = static_cast<std::int64_t>(std::floor(lo[k] / l0 - 0.5 + 1e-9)) - 1;
+    const std::int64_t last = static_cast<std::int64_t>(std::ceil(hi[k] / l0 - 0.5 - 1e-9)) + 1;
+    box.n[k] = last - box.lo[k] + 1;
+  }
+  return box;
+}
+
+Box simulationDomain(const SceneSpec& s) {
+  if (s.domain.given) {
+    Box d = s.domain.box;
+    if (s.dimension == 2) { d.lo.y = -0.5 * s.spacing; d.hi.y = 0.5 * s.spacing; }
+    return d;
+  }
+  const LatticeBox lb = latticeBounds(s);
+  const double l0 = s.spacing;
+  Box d;
+  for (int k = 0; k < 3; ++k) {
+    d.lo[k] = (lb.lo[k]) * l0;
+    d.hi[k] = (lb.lo[k] + lb.n[k]) * l0;
+  }
+  // Room for splashes: a tenth of the extent and at least four influence radii, more above.
+  for (int k = 0; k < 3; ++k) {
+    if (!active(s, k)) { d.lo[k] = -0.5 * l0; d.hi[k] = 0.5 * l0; continue; }
+    const double pad = std::max(0.1 * (d.hi[k] - d.lo[k]), 4 * s.influenceRadius());
+    d.lo[k] -= pad;
+    d.hi[k] += k == 2 ? 3 * pad : pad;
+  }
+  return d;
+}
+
+void generateParticles(const SceneSpec& s, int part, int parts, Particles& out) {
+  const LatticeBox lb = latticeBounds(s);
+  const double l0 = s.spacing;
+  const std::int64_t i0 = lb.n[0] * part / parts, i1 = lb.n[0] * (part + 1) / parts;
+  for (std::int64_t i = i0; i < i1; ++i)
+    for (std::int64_t j = 0; j < lb.n[1]; ++j)
+      for (std::int64_t k = 0; k < lb.n[2]; ++k) {
+        Vec3 p{(lb.lo[0] + i + 0.5) * l0, 0.0, (lb.lo[2] + k + 0.5) * l0};
+        if (active(s, 1)) p.y = (lb.lo[1] + j + 0.5) * l0;
+        const PointClass pc = classifyPoint(s, p);
+        if (!pc.exists) continue;
+        const std::int64_t gid = (i * lb.n[1] + j) * lb.n[2] + k;
+        Vec3 v{};
+        if (pc.kind == Kind::Rigid) v = s.bodies[pc.group].initialVelocity;
+        const std::size_t at = out.append(gid, pc.kind, pc.group, p, v);
+        if (pc.group >= 0 && pc.kind != Kind::Rigid) out.offset[at] = p;  // paddle rest position
+      }
+  out.numOwned = out.size();
+}
+
+}  // namespace tsunagi

@@ -1,0 +1,318 @@
+// Scene file -> SceneSpec. Keys, units and defaults: docs/scene.md.
+#include "tsunagi/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace tsunagi {
+namespace {
+
+Vec3 toVec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+/// A point/extent in scene coordinates. 3D scenes give [x, y, z]; 2D scenes (x-z plane)
+/// give [x, z] (or [x, y, z] with y ignored).
+Vec3 requirePoint(const Config& c, const std::string& key, int dim) {
+  if (dim == 2) {
+    std::vector<double> v;
+    try {
+      v = c.requireVector(key, 2);
+      return {v[0], 0.0, v[1]};
+    } catch (const SceneError&) {
+      v = c.requireVector(key, 3);  // the error of a 3-vector names the key as well
+      return {v[0], 0.0, v[2]};
+    }
+  }
+  return toVec3(c.requireVector(key, 3));
+}
+
+Vec3 getPoint(const Config& c, const std::string& key, int dim, Vec3 fallback) {
+  if (!c.has(key)) return fallback;
+  return requirePoint(c, key, dim);
+}
+
+double positive(const Config& c, const std::string& key, double value) {
+  if (!(value > 0)) c.fail(key, "must be positive, got " + std::to_string(value));
+  return value;
+}
+double nonNegative(const Config& c, const std::string& key, double value) {
+  if (value < 0) c.fail(key, "must not be negative, got " + std::to_string(value));
+  return value;
+}
+
+Box requireBox(const Config& c, int dim) {
+  Box b{requirePoint(c, "min", dim), requirePoint(c, "max", dim)};
+  for (int k = 0; k < 3; ++k) {
+    if (dim == 2 && k == 1) continue;
+    if (!(b.hi[k] > b.lo[k])) c.fail("max", "must exceed 'min' in every coordinate");
+  }
+  return b;
+}
+
+BodyShape parseShape(const Config& c) {
+  const auto s = c.get<std::string>("shape", "box");
+  if (s == "box") return BodyShape::Box;
+  if (s == "sphere") return BodyShape::Sphere;
+  if (s == "cylinder") return BodyShape::Cylinder;
+  c.fail("shape", "must be one of box, sphere, cylinder; got '" + s + "'");
+}
+
+BodyMotion parseMotion(const Config& c) {
+  const auto s = c.get<std::string>("motion", "free");
+  if (s == "free") return BodyMotion::Free;
+  if (s == "fixed") return BodyMotion::Fixed;
+  if (s == "prescribed") return BodyMotion::Prescribed;
+  c.fail("motion", "must be one of free, fixed, prescribed; got '" + s + "'");
+}
+
+ScheduleEntry parseScheduleEntry(const Config& c, int dim, double previousUntil) {
+  ScheduleEntry e;
+  e.until = c.require<double>("until");
+  if (!(e.until > previousUntil)) c.fail("until", "schedule times must increase");
+  const Vec3 zero{};
+  e.force = getPoint(c, "force", 3, zero);
+  e.torque = getPoint(c, "torque", 3, zero);
+  e.acceleration = getPoint(c, "acceleration", 3, zero);
+  e.angularAcceleration = getPoint(c, "angular_acceleration", 3, zero);
+  const bool hasV = c.has("velocity"), hasW = c.has("angular_velocity");
+  e.kinematic = hasV || hasW;
+  e.velocity = getPoint(c, "velocity", 3, zero);
+  e.angularVelocity = getPoint(c, "angular_velocity", 3, zero);
+  if (e.kinematic && (c.has("force") || c.has("torque") || c.has("acceleration") ||
+                      c.has("angular_acceleration")))
+    c.fail("", "give either velocities or forces/accelerations in one schedule entry, not both");
+  (void)dim;
+  return e;
+}
+
+}  // namespace
+
+SceneSpec parseScene(const Config& c) {
+  SceneSpec s;
+  s.title = c.get<std::string>("title", "");
+  s.dimension = c.get<int>("dimension", 3);
+  if (s.dimension != 2 && s.dimension != 3) c.fail("dimension", "must be 2 or 3");
+  const int dim = s.dimension;
+  s.spacing = positive(c, "spacing", c.require<double>("spacing"));
+
+  // time
+  {
+    const Config t = c.child("time");
+    s.time.end = positive(t, "end", t.require<double>("end"));
+    s.time.dtMax = positive(t, "dt_max", t.get<double>("dt_max", s.time.dtMax));
+    s.time.courant = positive(t, "courant", t.get<double>("courant", s.time.courant));
+    if (s.time.courant > 1.0) t.fail("courant", "must not exceed 1");
+    s.time.outputInterval = positive(t, "output_interval", t.get<double>("output_interval", s.time.end / 20));
+    s.time.probeInterval = positive(t, "probe_interval", t.get<double>("probe_interval", s.time.probeInterval));
+    s.time.progressInterval = positive(t, "progress_interval", t.get<double>("progress_interval", s.time.progressInterval));
+  }
+  if (c.has("fluid")) {
+    const Config f = c.child("fluid");
+    s.fluid.density = positive(f, "density", f.get<double>("density", s.fluid.density));
+    s.fluid.viscosity = nonNegative(f, "viscosity", f.get<double>("viscosity", s.fluid.viscosity));
+  }
+  s.gravity = getPoint(c, "gravity", dim, s.gravity);
+
+  if (c.has("mps")) {
+    const Config m = c.child("mps");
+    auto& p = s.mps;
+    p.reRatio = m.get<double>("influence_radius", p.reRatio);
+    if (!(p.reRatio > 1.0)) m.fail("influence_radius", "must exceed 1 (it is re / l0); got " + std::to_string(p.reRatio));
+    if (p.reRatio > 4.0) m.fail("influence_radius", "above 4 l0 is not supported (neighbour lists grow as re^d)");
+    p.surfaceThreshold = m.get<double>("surface_threshold", p.surfaceThreshold);
+    if (!(p.surfaceThreshold > 0 && p.surfaceThreshold < 1)) m.fail("surface_threshold", "must lie in (0, 1)");
+    p.gamma = m.get<double>("pnd_weight", p.gamma);
+    if (p.gamma < 0 || p.gamma > 1) m.fail("pnd_weight", "must lie in [0, 1]");
+    p.compressibility = nonNegative(m, "compressibility", m.get<double>("compressibility", p.compressibility));
+    p.clampNegativePressure = m.get<bool>("clamp_negative_pressure", p.clampNegativePressure);
+    const auto coupling = m.get<std::string>("coupling", "pressure");
+    if (coupling == "pressure") p.coupling = Coupling::Pressure;
+    else if (coupling == "velocity") p.coupling = Coupling::Velocity;
+    else m.fail("coupling", "must be 'pressure' (paper eq. 15) or 'velocity' (eq. 14); got '" + coupling + "'");
+    p.cn = positive(m, "cn", m.get<double>("cn", p.cn));
+    p.collision = m.get<bool>("collision", p.collision);
+    p.collisionDistance = positive(m, "collision_distance", m.get<double>("collision_distance", p.collisionDistance));
+    if (p.collisionDistance >= 1.0) m.fail("collision_distance", "must be below 1 (a fraction of l0)");
+    p.collisionRestitution = nonNegative(m, "collision_restitution", m.get<double>("collision_restitution", p.collisionRestitution));
+    p.skin = nonNegative(m, "skin", m.get<double>("skin", p.skin));
+    p.repartitionImbalance = m.get<double>("repartition_imbalance", p.repartitionImbalance);
+    if (p.repartitionImbalance <= 1.0) m.fail("repartition_imbalance", "must exceed 1");
+  }
+
+  if (c.has("domain")) {
+    const Config d = c.child("domain");
+    s.domain.given = true;
+    s.domain.box = requireBox(d, dim);
+    if (d.has("periodic")) {
+      const auto per = d.list("periodic");
+      if (per.size() != static_cast<std::size_t>(dim)) d.fail("periodic", "expected " + std::to_string(dim) + " booleans");
+      (void)per;
+      for (int k = 0, i = 0; k < 3; ++k) {
+        if (dim == 2 && k == 1) continue;
+        s.domain.periodic[k] = d.require<bool>("periodic." + std::to_string(i++));
+      }
+      if (s.domain.periodic[2]) d.fail("periodic", "the vertical direction (z) cannot be periodic");
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!s.domain.periodic[k]) continue;
+      const double len = s.domain.box.hi[k] - s.domain.box.lo[k];
+      const double n = len / s.spacing;
+      if (std::fabs(n - std::round(n)) > 1e-6) d.fail("periodic", "a periodic length must be a whole number of particle spacings");
+      if (n < 2 * s.mps.reRatio * (1 + s.mps.skin)) d.fail("periodic", "a periodic length must exceed two influence radii");
+    }
+  }
+
+  for (const Config& g : c.list("geometry")) {
+    GeometrySpec gs;
+    gs.where = g.where();
+    const auto type = g.require<std::string>("type");
+    if (type == "fluid") gs.type = GeometryType::FluidBox;
+    else if (type == "tank") gs.type = GeometryType::Tank;
+    else if (type == "solid") gs.type = GeometryType::SolidBox;
+    else g.fail("type", "must be one of fluid, tank, solid; got '" + type + "'");
+    gs.box = requireBox(g, dim);
+    s.geometry.push_back(gs);
+  }
+
+  for (const Config& b : c.list("bodies")) {
+    BodySpec bs;
+    bs.where = b.where();
+    bs.name = b.require<std::string>("name");
+    for (const auto& other : s.bodies)
+      if (other.name == bs.name) b.fail("name", "two bodies are named '" + bs.name + "'");
+    bs.shape = parseShape(b);
+    bs.center = requirePoint(b, "center", dim);
+    if (bs.shape == BodyShape::Box) {
+      bs.size = requirePoint(b, "size", dim);
+      for (int k = 0; k < 3; ++k)
+        if (!(dim == 2 && k == 1) && !(bs.size[k] > 0)) b.fail("size", "every edge must be positive");
+    } else {
+      bs.radius = positive(b, "radius", b.require<double>("radius"));
+      if (bs.shape == BodyShape::Cylinder) {
+        bs.length = dim == 2 ? 0 : positive(b, "length", b.require<double>("length"));
+        const auto ax = b.get<std::string>("axis", "y");
+        if (ax == "x") bs.axis = 0; else if (ax == "y") bs.axis = 1; else if (ax == "z") bs.axis = 2;
+        else b.fail("axis", "must be x, y or z");
+      }
+    }
+    bs.motion = parseMotion(b);
+    bs.density = bs.motion == BodyMotion::Fixed ? b.get<double>("density", 1000.0) : b.require<double>("density");
+    positive(b, "density", bs.density);
+    bs.gravity = b.get<bool>("gravity", true);
+    bs.initialVelocity = getPoint(b, "velocity", dim, Vec3{});
+    bs.initialAngularVelocity = getPoint(b, "angular_velocity", 3, Vec3{});
+    if (bs.motion == BodyMotion::Prescribed) {
+      double prev = 0;
+      for (const Config& e : b.list("schedule")) {
+        bs.schedule.push_back(parseScheduleEntry(e, dim, prev));
+        prev = bs.schedule.back().until;
+      }
+      if (bs.schedule.empty()) b.fail("schedule", "a prescribed body needs a schedule of at least one entry");
+    } else if (b.has("schedule")) {
+      b.fail("schedule", "only a body with motion: prescribed takes a schedule");
+    }
+    s.bodies.push_back(bs);
+  }
+
+  for (const Config& w : c.list("wave_makers")) {
+    WaveMakerSpec ws;
+    ws.where = w.where();
+    ws.name = w.require<std::string>("name");
+    ws.paddle = requireBox(w.child("paddle"), dim);
+    const auto law = w.get<std::string>("law", "solitary");
+    ws.start = nonNegative(w, "start", w.get<double>("start", 0.0));
+    if (law == "solitary") {
+      ws.law = PaddleLaw::Solitary;
+      ws.height = positive(w, "height", w.require<double>("height"));
+      ws.depth = positive(w, "depth", w.require<double>("depth"));
+      if (ws.height > 0.78 * ws.depth) w.fail("height", "a solitary wave higher than 0.78 times the depth breaks");
+    } else if (law == "table") {
+      ws.law = PaddleLaw::Table;
+      const auto file = w.require<std::string>("file");
+      std::string path = file;
+      if (!file.empty() && file[0] != '/') {
+        const auto slash = c.where().find(':');
+        std::string sceneFile = c.where().substr(0, slash);
+        const auto dir = sceneFile.find_last_of('/');
+        if (dir != std::string::npos) path = sceneFile.substr(0, dir + 1) + file;
+      }
+      std::ifstream in(path);
+      if (!in) w.fail("file", "cannot read paddle table '" + path + "'");
+      std::string line;
+      int lineNo = 0;
+      while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0]))) continue;
+        for (auto& ch : line) if (ch == ',') ch = ' ';
+        std::istringstream ls(line);
+        double t, x;
+        if (!(ls >> t >> x)) w.fail("file", path + ":" + std::to_string(lineNo) + ": expected 'time, displacement'");
+        if (!ws.table.empty() && !(t > ws.table.back().first))
+          w.fail("file", path + ":" + std::to_string(lineNo) + ": times must increase");
+        ws.table.emplace_back(t, x);
+      }
+      if (ws.table.size() < 2) w.fail("file", "paddle table '" + path + "' needs at least two rows");
+    } else {
+      w.fail("law", "must be 'solitary' or 'table'; got '" + law + "'");
+    }
+    s.waveMakers.push_back(ws);
+  }
+
+  for (const Config& p : c.list("probes")) {
+    ProbeSpec ps;
+    ps.where = p.where();
+    ps.name = p.require<std::string>("name");
+    for (const auto& other : s.probes)
+      if (other.name == ps.name) p.fail("name", "two probes are named '" + ps.name + "'");
+    const auto type = p.require<std::string>("type");
+    if (type == "pressure") {
+      ps.type = ProbeType::Pressure;
+      ps.position = requirePoint(p, "position", dim);
+      ps.window = nonNegative(p, "window", p.get<double>("window", 0.0));
+    } else if (type == "wave_gauge") {
+      ps.type = ProbeType::WaveGauge;
+      ps.position.x = p.require<double>("x");
+      ps.position.y = dim == 3 ? p.get<double>("y", 0.0) : 0.0;
+      ps.stillLevel = p.get<double>("still_level", 0.0);
+    } else {
+      p.fail("type", "must be 'pressure' or 'wave_gauge'; got '" + type + "'");
+    }
+    s.probes.push_back(ps);
+  }
+
+  if (c.has("output")) {
+    const Config o = c.child("output");
+    s.output.directory = o.get<std::string>("directory", s.output.directory);
+    s.output.particles = o.get<bool>("particles", s.output.particles);
+    s.output.diagnosticsEveryStep = o.get<bool>("diagnostics_every_step", false);
+    s.output.compressibilityWarning = positive(o, "compressibility_warning", o.get<double>("compressibility_warning", s.output.compressibilityWarning));
+  }
+  if (c.has("checkpoint")) {
+    const Config k = c.child("checkpoint");
+    s.checkpoint.everySteps = k.get<long>("every_steps", 0);
+    if (s.checkpoint.everySteps < 0) k.fail("every_steps", "must not be negative");
+    s.checkpoint.everyWallSeconds = nonNegative(k, "every_wall_seconds", k.get<double>("every_wall_seconds", 0.0));
+    s.checkpoint.keep = k.get<int>("keep", 2);
+    if (s.checkpoint.keep < 1) k.fail("keep", "must be at least 1");
+  }
+  s.petscOptions = c.scalarEntries("petsc");
+
+  // Cross-checks that need the whole scene.
+  if (s.geometry.empty() && s.bodies.empty()) c.fail("geometry", "the scene has no geometry and no bodies: nothing to simulate");
+  bool anyFluid = false;
+  for (const auto& g : s.geometry) anyFluid |= g.type == GeometryType::FluidBox;
+  if (!anyFluid && s.bodies.empty()) c.fail("geometry", "the scene has no fluid and no bodies");
+  if (s.time.dtMax > s.time.end) c.child("time").fail("dt_max", "exceeds time.end");
+
+  c.rejectUnknownKeys();
+  s.text = c.dump();
+  return s;
+}
+
+SceneSpec loadScene(const std::string& file, const std::vector<std::string>& overrides) {
+  SceneSpec s = parseScene(Config::load(file, overrides));
+  s.file = file;
+  return s;
+}
+
+}  // namespace tsunagi

@@ -1,0 +1,225 @@
+#include "tsunagi/mps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tsunagi {
+
+MpsConstants latticeConstants(int dim, double l0, double reRatio) {
+  MpsConstants c;
+  c.dim = dim;
+  c.l0 = l0;
+  c.re = reRatio * l0;
+  const int range = static_cast<int>(std::ceil(reRatio));
+  double sumW = 0, sumR2W = 0;
+  int count = 0;
+  for (int i = -range; i <= range; ++i)
+    for (int j = (dim == 3 ? -range : 0); j <= (dim == 3 ? range : 0); ++j)
+      for (int k = -range; k <= range; ++k) {
+        if (i == 0 && j == 0 && k == 0) continue;
+        const double r = l0 * std::sqrt(double(i * i + j * j + k * k));
+        const double w = weight(r, c.re);
+        if (w <= 0) continue;
+        sumW += w;
+        sumR2W += r * r * w;
+        ++count;
+      }
+  c.n0 = sumW;
+  c.lambda = sumR2W / sumW;
+  c.N0 = count;
+  return c;
+}
+
+void numberDensity(Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                   std::vector<std::int32_t>& neighbourCount) {
+  neighbourCount.resize(p.numOwned);
+  const double re2 = c.re * c.re;
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    double n = 0;
+    std::int32_t count = 0;
+    for (const std::uint32_t j : nl.of(i)) {
+      const double r2 = norm2(p.position[j] - p.position[i]);
+      if (r2 >= re2) continue;
+      n += weight(std::sqrt(r2), c.re);
+      ++count;
+    }
+    p.numberDensity[i] = n;
+    neighbourCount[i] = count;
+  }
+}
+
+void markFreeSurface(Particles& p, const std::vector<std::int32_t>& neighbourCount,
+                     const MpsConstants& c, double threshold) {
+  const double limit = threshold * c.N0;
+  for (std::size_t i = 0; i < p.numOwned; ++i)
+    p.surface[i] = hasPressure(p.kind[i]) && neighbourCount[i] < limit ? 1 : 0;
+}
+
+void viscousAcceleration(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                         double viscosity, std::vector<Vec3>& acc) {
+  acc.assign(p.numOwned, Vec3{});
+  if (viscosity <= 0) return;
+  const double coef = viscosity * 2.0 * c.dim / (c.lambda * c.n0);
+  const double re2 = c.re * c.re;
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    Vec3 lap;
+    for (const std::uint32_t j : nl.of(i)) {
+      const double r2 = norm2(p.position[j] - p.position[i]);
+      if (r2 >= re2) continue;
+      lap += (p.velocity[j] - p.velocity[i]) * weight(std::sqrt(r2), c.re);
+    }
+    acc[i] = lap * coef;
+  }
+}
+
+double velocityDivergence(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {
+  const double re2 = c.re * c.re;
+  double div = 0;
+  for (const std::uint32_t j : nl.of(i)) {
+    if (!hasPressure(p.kind[j])) continue;
+    const Vec3 rij = p.position[j] - p.position[i];
+    const double r2 = norm2(rij);
+    if (r2 >= re2) continue;
+    div += dot(p.velocity[j] - p.velocity[i], rij) * weight(std::sqrt(r2), c.re) / r2;
+  }
+  return div * c.dim / c.n0;
+}
+
+Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {
+  const double re2 = c.re * c.re;
+  double pmin = p.pressure[i];
+  for (const std::uint32_t j : nl.of(i)) {
+    if (!hasPressure(p.kind[j])) continue;
+    if (norm2(p.position[j] - p.position[i]) < re2) pmin = std::min(pmin, p.pressure[j]);
+  }
+  Vec3 grad;
+  for (const std::uint32_t j : nl.of(i)) {
+    if (!hasPressure(p.kind[j])) continue;
+    const Vec3 rij = p.position[j] - p.position[i];
+    const double r2 = norm2(rij);
+    if (r2 >= re2) continue;
+    grad += rij * ((p.pressure[j] - pmin) * weight(std::sqrt(r2), c.re) / r2);
+  }
+  return grad * (c.dim / c.n0);
+}
+
+void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+            const PpeParameters& pp, std::size_t i, PpeRow& row) {
+  row.columns.clear();
+  row.values.clear();
+  const double re2 = c.re * c.re;
+  const double lapCoef = 2.0 * c.dim / (c.lambda * c.n0);
+  double diag = pp.density * pp.compressibility / (pp.dt * pp.dt);
+  for (const std::uint32_t j : nl.of(i)) {
+    if (!hasPressure(p.kind[j])) continue;
+    const double r2 = norm2(p.position[j] - p.position[i]);
+    if (r2 >= re2) continue;
+    const double a = lapCoef * weight(std::sqrt(r2), c.re);
+    diag += a;
+    if (p.ppeRow[j] >= 0) {
+      row.columns.push_back(p.ppeRow[j]);
+      row.values.push_back(-a);
+    }
+  }
+  row.diagonal = diag;
+  const double div = velocityDivergence(p, nl, c, i);
+  const double pndError = (p.numberDensity[i] - c.n0) / c.n0;
+  const double source = (1.0 - pp.gamma) * pp.density / pp.dt * div -
+                        pp.gamma * pp.density / (pp.dt * pp.dt) * pndError;
+  row.rhs = -source;
+}
+
+void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt) {
+  // Gradients first for all, then the update: the gradient must see the uncorrected state.
+  static thread_local std::vector<Vec3> du;
+  du.assign(p.numOwned, Vec3{});
+  for (std::size_t i = 0; i < p.numOwned; ++i)
+    if (p.kind[i] == Kind::Fluid) du[i] = pressureGradient(p, nl, c, i) * (-dt / density);
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    p.velocity[i] += du[i];
+    p.position[i] += du[i] * dt;
+  }
+}
+
+std::size_t collide(Particles& p, const NeighbourList& nl, double distance, double restitution, double dt) {
+  static thread_local std::vector<Vec3> dv;
+  dv.assign(p.numOwned, Vec3{});
+  const double d2 = distance * distance;
+  std::size_t collisions = 0;
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    for (const std::uint32_t j : nl.of(i)) {
+      const Vec3 rij = p.position[j] - p.position[i];
+      const double r2 = norm2(rij);
+      if (r2 >= d2 || r2 <= 0) continue;
+      const double approach = dot(p.velocity[j] - p.velocity[i], rij);  // < 0: approaching
+      if (approach >= 0) continue;
+      // Equal masses share the impulse; walls and bodies act as infinite masses.
+      const double share = p.kind[j] == Kind::Fluid ? 0.5 : 1.0;
+      dv[i] += rij * ((1.0 + restitution) * share * approach / r2);
+      ++collisions;
+    }
+  }
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    p.velocity[i] += dv[i];
+    p.position[i] += dv[i] * dt;
+  }
+  return collisions;
+}
+
+}  // namespace tsunagi
+
+namespace tsunagi {
+
+Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                              std::size_t i, double cn) {
+  const double re2 = c.re * c.re;
+  Vec3 sum;
+  for (const std::uint32_t j : nl.of(i)) {
+    if (!hasPressure(p.kind[j])) continue;
+    if (p.kind[j] == Kind::Rigid && p.group[j] == p.group[i]) continue;  // same body: internal
+    const Vec3 rij = p.position[j] - p.position[i];
+    const double r2 = norm2(rij);
+    if (r2 >= re2) continue;
+    sum += rij * ((p.pressure[i] + p.pressure[j]) * weight(std::sqrt(r2), c.re) / r2);
+  }
+  const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
+  return sum * (-volume * c.dim / (cn * c.n0));
+}
+
+Vec3 velocityChangeForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {
+  const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
+  return pressureGradient(p, nl, c, i) * (-volume);
+}
+
+ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec3& x) {
+  ProbeSums s;
+  const double re2 = c.re * c.re;
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (!hasPressure(p.kind[i])) continue;
+    const double r2 = norm2(p.position[i] - x);
+    if (r2 >= re2) continue;
+    const double w = r2 > 0 ? weight(std::sqrt(r2), c.re) : weight(1e-3 * c.l0, c.re);
+    s.weightedPressure += w * p.pressure[i];
+    s.weight += w;
+  }
+  return s;
+}
+
+double gaugeTopSurface(const Particles& p, const MpsConstants& c, const Vec3& line) {
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    const Vec3& x = p.position[i];
+    if (std::fabs(x.x - line.x) > 0.5 * c.l0) continue;
+    if (c.dim == 3 && std::fabs(x.y - line.y) > c.re) continue;
+    if (p.numberDensity[i] < 0.5 * c.n0) continue;
+    top = std::max(top, x.z);
+  }
+  return top;
+}
+
+}  // namespace tsunagi
