@@ -34,6 +34,7 @@ endforeach()
 
 add_library(tsunagi_mpi_test_main STATIC mpi_test_main.cpp)
 target_link_libraries(tsunagi_mpi_test_main PUBLIC PkgConfig::PETSC MPI::MPI_CXX GTest::gtest)
+target_include_directories(tsunagi_mpi_test_main PUBLIC ${PROJECT_SOURCE_DIR}/include)
 file(GLOB MPI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
 foreach(src ${MPI_TESTS})
   get_filename_component(name ${src} NAME_WE)

@@ -43,8 +43,13 @@ void viscousAcceleration(const Particles& p, const NeighbourList& nl, const MpsC
 /// <div u>_i = (d/n0) sum_j (u_j - u_i).r_ij w / r^2 over particles with a pressure.
 double velocityDivergence(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i);
 
-/// Stabilised gradient (d/n0) sum_j (P_j - Phat_i) r_ij w / r^2, Phat_i = min(P_i, min_j P_j).
+/// Stabilised gradient (d/n0) sum_j (P_j - Phat_i) r_ij w / r^2, Phat_i = min(P_i, min_j P_j),
+/// over all neighbours (dummy particles carry the pressure extrapolated from the wall).
 Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i);
+
+/// Dummy particles take the kernel-weighted mean pressure of the wall particles within re,
+/// so that the gradient near a wall sees a complete stencil (owned dummies; reads ghosts).
+void extrapolateDummyPressure(Particles& p, const NeighbourList& nl, const MpsConstants& c);
 
 /// One row of the PPE  sum_j a_ij (P_i - P_j) + (rho alpha / dt^2) P_i = -source_i,
 /// a_ij = (2d / (lambda n0)) w_ij over neighbours with a pressure; neighbours on the free

@@ -110,7 +110,9 @@ void readArray(MPI_Comm comm, const std::string& path, const std::string& name,
 /// whose attributes point into the HDF5 files by relative path. Every entry needs a
 /// "position" field of type Float64 with 3 components (the Geometry); every other field
 /// becomes a node-centred Attribute. The field list is kept per entry, so it may change
-/// between outputs. Not collective: add() on any rank, write() on one rank (rank 0).
+/// between outputs. An output with no particles is left out of the XDMF (as a comment):
+/// ParaView's XDMF reader fails on empty grids. Not collective: add() on any rank, write()
+/// on one rank (rank 0).
 class XdmfSeries {
  public:
   XdmfSeries(std::string directory, std::string xmfName = "particles.xmf");
@@ -120,7 +122,7 @@ class XdmfSeries {
   void add(double time, const std::string& fileName, std::uint64_t totalParticles,
            const std::vector<FieldView>& fields);
   void write() const;  // rank 0 only; throws IoError naming the file
-  std::size_t size() const { return entries_.size(); }
+  std::size_t size() const { return entries_.size(); }  // outputs recorded so far
 
  private:
   struct Field { std::string name; FieldView::Type type; int components; };

@@ -37,7 +37,7 @@ enum class Coupling { Pressure /* paper eq. 15 */, Velocity /* paper eq. 14 */ }
 struct MpsSpec {
   double reRatio = 2.1;            // re / l0
   double surfaceThreshold = 0.8;   // free surface if N_i < threshold * N0
-  double gamma = 0.01;             // PND-error weight in the PPE source (Tanaka & Masunaga)
+  double gamma = 0.05;             // PND-error weight in the PPE source (Tanaka & Masunaga)
   double compressibility = 1e-9;   // alpha [1/Pa]
   bool clampNegativePressure = true;
   Coupling coupling = Coupling::Pressure;

@@ -147,6 +147,7 @@ class Simulation {
   // Output bookkeeping.
   std::unique_ptr<XdmfSeries> xdmf_;
   long outputIndex_ = 0;
+  double lastOutputTime_ = -1;
   double nextOutput_ = 0, nextProbe_ = 0;
   std::ofstream bodiesCsv_, probesCsv_, diagnosticsCsv_;
   double wallStart_ = 0, lastProgress_ = 0, wallAtRestart_ = 0;

@@ -284,6 +284,11 @@ void Simulation::solvePressure(double dt) {
   ppeResidualMax_ = std::max(ppeResidualMax_, rel);
   if (scene_.mps.clampNegativePressure)
     for (std::size_t i = 0; i < p_.numOwned; ++i) p_.pressure[i] = std::max(0.0, p_.pressure[i]);
+  {
+    StageScope s(clock_, Stage::Neighbours);
+    domain_->forward(p_, kPressure);
+  }
+  extrapolateDummyPressure(p_, domain_->neighbours(), c_);
   StageScope s(clock_, Stage::Neighbours);
   domain_->forward(p_, kPressure);
 }

@@ -212,6 +212,8 @@ void Simulation::writeOutputs(bool force) {
     writeDiagnosticsRow();
   }
   if (!(force || t_ >= nextOutput_ - 1e-9)) return;
+  if (outputIndex_ > 0 && t_ == lastOutputTime_) return;  // the final forced output may repeat the last
+  lastOutputTime_ = t_;
   computeDiagnostics();
   if (scene_.output.particles) writeParticles();
   writeBodiesRows();
@@ -299,6 +301,19 @@ void Simulation::writeSummary(const std::string& status, const std::string& reas
   j.field("imbalance", domain_->stats().imbalance).field("ghost_fraction", domain_->stats().ghostFraction);
   j.field("rebuilds", domain_->stats().rebuilds).field("repartitions", domain_->stats().repartitions);
   j.close();
+  if (!bodies_.empty()) {
+    j.open("bodies");
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const BodySpec& spec = scene_.bodies[b];
+      j.open(spec.name);
+      j.field("density", spec.density).field("mass", bodies_[b].mass);
+      j.field("motion", spec.motion == BodyMotion::Free ? "free" : spec.motion == BodyMotion::Fixed ? "fixed" : "prescribed");
+      j.field("x", bodies_[b].x.x()).field("y", bodies_[b].x.y()).field("z", bodies_[b].x.z());
+      j.close();
+    }
+    j.close();
+  }
+  j.field("coupling", scene_.mps.coupling == Coupling::Pressure ? "pressure" : "velocity");
   j.field("peak_memory_mib_max", *std::max_element(mems.begin(), mems.end()));
   std::ostringstream per;
   for (std::size_t r = 0; r < mems.size(); ++r) per << (r ? " " : "") << csvNumber(mems[r]);

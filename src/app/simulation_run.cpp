@@ -236,8 +236,6 @@ void Simulation::writeCheckpoint() {
                     {"ppe_iterations_max", ppeIterationsMax_},
                     {"removed_fluid", domain_->stats().removedFluid}, {"removed_other", domain_->stats().removedOther}};
   attrs.strings = {{"fingerprint", fingerprint(scene_, initialCounts_)}, {"scene", scene_.text}};
-  writeParticleFile(comm_, path, n, fields, attrs);
-
   // Replicated state, from rank 0: per-rank counts, partition, bodies, paddles, probe windows.
   long long mine = static_cast<long long>(n);
   std::vector<long long> counts(static_cast<std::size_t>(size_));
@@ -261,10 +259,11 @@ void Simulation::writeCheckpoint() {
     windows.push_back(static_cast<double>(w.size()));
     for (const Sample& smp : w) { windows.push_back(smp.t); windows.push_back(smp.value); windows.push_back(smp.dt); }
   }
-  writeArrays(comm_, path,
-              {{"bodies", bodyState}, {"paddles", paddleState}, {"probe_windows", windows}, {"probe_values", probeValues_}},
-              {{"rank_counts", rankCounts}, {"partition", partition}});
-  writeArrays(comm_, path, {}, {{"complete", {1}}});  // written last: the file is whole
+  // Everything goes into the temporary file, which is renamed only when complete.
+  GlobalArrays arrays;
+  arrays.reals = {{"bodies", bodyState}, {"paddles", paddleState}, {"probe_windows", windows}, {"probe_values", probeValues_}};
+  arrays.ints = {{"rank_counts", rankCounts}, {"partition", partition}, {"complete", {1}}};
+  writeParticleFile(comm_, path, n, fields, attrs, arrays);
   forceRebuild_ = true;  // the straight run rebuilds here as a restarted one will: bit-identical continuation
   checkpoints_.push_back(path);
   if (rank_ == 0) {

@@ -300,7 +300,17 @@ void applyOverride(Config::Impl& im, const std::string& ov) {
     switch (cur->kind) {
       case Kind::Map: {
         Node::Entry* e = cur->find(c);
-        if (!e) overrideError(im, ov, "'" + next + "' does not exist in the scene");
+        if (!e) {
+          // A missing section is created (e.g. --set mps.pnd_weight=0.05 on a scene without
+          // an mps: block); its keys are then validated like any other.
+          Loc keyLoc = cur->loc;
+          keyLoc.override = ov;
+          auto section = std::make_unique<Node>();
+          section->kind = Kind::Map;
+          section->loc = keyLoc;
+          cur->entries.push_back({c, keyLoc, std::move(section)});
+          e = &cur->entries.back();
+        }
         cur = e->value.get();
         break;
       }

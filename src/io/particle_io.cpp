@@ -769,7 +769,8 @@ FileAttributes readAttributes(MPI_Comm comm, const std::string& path) {
     for (const std::string& name : names) {
       if (name == kCountAttr) continue;
       const std::string what = "attribute " + quote(name);
-      H5Handle attr = s.own(H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose, "H5Aopen of " + what);
+      H5Handle attr =
+          s.own(H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose, "H5Aopen of " + what);
       H5Handle space = s.own(H5Aget_space(attr.get()), H5Sclose, "H5Aget_space of " + what);
       const hssize_t npoints = s.check(H5Sget_simple_extent_npoints(space.get()),
                                        "H5Sget_simple_extent_npoints of " + what);
@@ -910,6 +911,13 @@ void XdmfSeries::write() const {
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const Entry& e = entries_[i];
     const std::string n = std::to_string(e.n), file = xmlEscape(e.file);
+    if (e.n == 0) {
+      // ParaView's XDMF reader fails on an empty geometry (and then on the whole request),
+      // so an output without particles is only mentioned.
+      x += "      <!-- time " + exactNumber(e.time) + ": " + file +
+           " holds no particles; omitted -->\n";
+      continue;
+    }
     auto dataItem = [&](const std::string& dims, FieldView::Type t, const std::string& ds) {
       return "          <DataItem Dimensions=\"" + dims + "\" " + numberType(t) +
              " Format=\"HDF\">" + file + ":/" + xmlEscape(ds) + "</DataItem>\n";

@@ -87,21 +87,38 @@ double velocityDivergence(const Particles& p, const NeighbourList& nl, const Mps
 }
 
 Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {
+  // Every neighbour counts here, dummies too (with the pressure extrapolated from the
+  // wall): without them a particle next to a wall sees one layer of pressure on the wall
+  // side and two on the fluid side, and is pushed into the wall.
   const double re2 = c.re * c.re;
   double pmin = p.pressure[i];
-  for (const std::uint32_t j : nl.of(i)) {
-    if (!hasPressure(p.kind[j])) continue;
+  for (const std::uint32_t j : nl.of(i))
     if (norm2(p.position[j] - p.position[i]) < re2) pmin = std::min(pmin, p.pressure[j]);
-  }
   Vec3 grad;
   for (const std::uint32_t j : nl.of(i)) {
-    if (!hasPressure(p.kind[j])) continue;
     const Vec3 rij = p.position[j] - p.position[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;
     grad += rij * ((p.pressure[j] - pmin) * weight(std::sqrt(r2), c.re) / r2);
   }
   return grad * (c.dim / c.n0);
+}
+
+void extrapolateDummyPressure(Particles& p, const NeighbourList& nl, const MpsConstants& c) {
+  const double re2 = c.re * c.re;
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Dummy) continue;
+    double sum = 0, wsum = 0;
+    for (const std::uint32_t j : nl.of(i)) {
+      if (p.kind[j] != Kind::Wall) continue;
+      const double r2 = norm2(p.position[j] - p.position[i]);
+      if (r2 >= re2) continue;
+      const double w = weight(std::sqrt(r2), c.re);
+      sum += w * p.pressure[j];
+      wsum += w;
+    }
+    p.pressure[i] = wsum > 0 ? sum / wsum : 0.0;
+  }
 }
 
 void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,

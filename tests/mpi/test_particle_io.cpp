@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <mpi.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -255,21 +257,23 @@ TEST_F(ParticleIo, LayoutSeenByH5py) {
   std::string log;
   if (rankOf() == 0) {
     const std::string script = file("check_layout.py"), out = file("check_layout.log");
-    std::ofstream(script) << "import sys, h5py\n"
-                             "f = h5py.File(sys.argv[1], 'r')\n"
-                             "N = int(sys.argv[2])\n"
-                             "want = {'position': ((N, 3), 'float64'), 'velocity': ((N, 3), 'float64'),\n"
-                             "        'pressure': ((N,), 'float64'), 'id': ((N,), 'int64'),\n"
-                             "        'cell': ((N, 3), 'int32'), 'kind': ((N,), 'uint8')}\n"
-                             "bad = 0\n"
-                             "for k, (shape, dt) in want.items():\n"
-                             "    d = f[k]\n"
-                             "    print(k, d.shape, d.dtype)\n"
-                             "    if d.shape != shape or str(d.dtype) != dt: bad += 1\n"
-                             "print('particle_count', f.attrs['particle_count'])\n"
-                             "if int(f.attrs['particle_count']) != N: bad += 1\n"
-                             "if N and abs(f['position'][N - 1, 0] - 0.1 * (N - 1)) > 1e-12: bad += 1\n"
-                             "sys.exit(1 if bad else 0)\n";
+    std::ofstream(script) << R"(import sys, h5py
+f = h5py.File(sys.argv[1], 'r')
+N = int(sys.argv[2])
+want = {'position': ((N, 3), 'float64'), 'velocity': ((N, 3), 'float64'),
+        'pressure': ((N,), 'float64'), 'id': ((N,), 'int64'),
+        'cell': ((N, 3), 'int32'), 'kind': ((N,), 'uint8')}
+bad = 0
+for k, (shape, dt) in want.items():
+    d = f[k]
+    print(k, d.shape, d.dtype)
+    if d.shape != shape or str(d.dtype) != dt: bad += 1
+print('particle_count', f.attrs['particle_count'])
+if int(f.attrs['particle_count']) != N: bad += 1
+# the last row was written by the last rank with particles, at its offset
+if N and abs(f['position'][N - 1, 0] - 0.1 * (N - 1)) > 1e-12: bad += 1
+sys.exit(1 if bad else 0)
+)";
     const std::string cmd = "/usr/bin/python3 '" + script + "' '" + path + "' " +
                             std::to_string(total) + " > '" + out + "' 2>&1";
     rc = std::system(cmd.c_str());
@@ -480,6 +484,7 @@ TEST_F(ParticleIo, XdmfIsWellFormed) {
   tsunagi::XdmfSeries series(dir_);
   series.add(0.0, "out_0000.h5", 7, fields);
   series.add(0.25, dir_ + "/out_0001.h5", 12, fields);  // absolute: made relative
+  series.add(0.375, "out_empty.h5", 0, fields);           // no particles: left out
   std::vector<FieldView> noPosition(fields.begin() + 1, fields.end());
   expectIoError([&] { series.add(0.5, "x.h5", 1, noPosition); }, {"x.h5", "position"},
                 "entry without position");
@@ -503,6 +508,7 @@ TEST_F(ParticleIo, XdmfIsWellFormed) {
   EXPECT_TRUE(has(text, "GridType=\"Collection\" CollectionType=\"Temporal\"")) << text;
   const auto grids = uniformGrids(text);
   ASSERT_EQ(grids.size(), 2u) << text;
+  EXPECT_FALSE(has(text, "out_empty.h5:/")) << text;
   const char* files[] = {"out_0000.h5", "out_0001.h5"};
   const char* times[] = {"<Time Value=\"0\"/>", "<Time Value=\"0.25\"/>"};
   const char* ns[] = {"7", "12"};
@@ -538,7 +544,7 @@ TEST_F(ParticleIo, XdmfIsWellFormed) {
   if (rankOf() == 0) {
     series.add(0.5, "out_0002.h5", 3, fields);
     series.write();
-    EXPECT_EQ(uniformGrids(slurp(xmf)).size(), 3u);
+    EXPECT_EQ(uniformGrids(slurp(xmf)).size(), 3u) << slurp(xmf);
     tsunagi::XdmfSeries nowhere(dir_ + "/missing");
     nowhere.add(0.0, "a.h5", 1, fields);
     expectIoError([&] { nowhere.write(); }, {dir_ + "/missing/particles.xmf"},
@@ -574,7 +580,8 @@ int runParaViewCheck(const std::string& dir, const std::string& args, std::strin
                           args + " > '" + out + "' 2>&1 < /dev/null";
   const int status = std::system(cmd.c_str());
   log = "$ /usr/bin/pvpython " + script + " " + dir + " " + args + "\n" + slurp(out);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 TEST_F(ParticleIo, ParaViewReadsSeries) {
@@ -585,7 +592,7 @@ TEST_F(ParticleIo, ParaViewReadsSeries) {
   tsunagi::XdmfSeries series(dir);
   std::vector<std::uint64_t> totals;
   int step = 0;
-  for (const auto& counts : {layouts()[2], layouts()[0]}) {  // a small 2-step series
+  for (const auto& counts : {layouts()[2], layouts()[1]}) {  // a small 2-step series
     const std::string name = "out_" + std::to_string(step) + ".h5";
     tsunagi::FileAttributes attrs;
     attrs.reals = {{"time", 0.5 * step}};

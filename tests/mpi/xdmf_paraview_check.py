@@ -24,8 +24,8 @@ def main(argv):
         return 2
     fields = [f for f in fields_text.split(",") if f != ""]
     if len(expected_points) != expected_steps:
-        print("bad arguments: %d point counts for %d steps" % (len(expected_points), expected_steps),
-              file=sys.stderr)
+        print("bad arguments: %d point counts for %d steps"
+              % (len(expected_points), expected_steps), file=sys.stderr)
         return 2
 
     xmf = os.path.join(directory, "particles.xmf")

@@ -154,7 +154,14 @@ TEST(Config, OverrideErrors) {
   EXPECT_MSG(scene({"=3"}), "override '=3': empty key");
   EXPECT_MSG(scene({" =3"}), "override ' =3': empty key");
   EXPECT_MSG(scene({"time..end=3"}), "override 'time..end=3': empty component");
-  EXPECT_MSG(scene({"output.every=3"}), "override 'output.every=3': 'output' does not exist");
+  // A missing section is created by the override, then validated like any key.
+  {
+    Config created = scene({"output.every=3"});
+    EXPECT_EQ(created.require<int>("output.every"), 3);
+    Config unknown = Config::fromString("output:\n  every: 1\n", "u.yaml", {"outptu.every=3"});
+    EXPECT_EQ(unknown.require<int>("output.every"), 1);
+    EXPECT_MSG(unknown.rejectUnknownKeys(), "unknown key 'outptu' (did you mean 'output'?)");
+  }
   EXPECT_MSG(scene({"bodies.2.density=3"}),
              "override 'bodies.2.density=3': index 2 is past the end of 'bodies' (2 items)");
   EXPECT_MSG(scene({"bodies.2=3"}), "override 'bodies.2=3': index 2 is past the end of 'bodies'");

@@ -1,0 +1,10 @@
+# Two bodies with the same name.
+dimension: 2
+spacing: 0.01
+time: {end: 0.003}
+geometry:
+  - {type: tank,  min: [0, 0], max: [0.12, 0.12]}
+  - {type: fluid, min: [0, 0], max: [0.12, 0.06]}
+bodies:
+  - {name: block, center: [0.03, 0.09], size: [0.02, 0.02], density: 500}
+  - {name: block, center: [0.09, 0.09], size: [0.02, 0.02], density: 500}

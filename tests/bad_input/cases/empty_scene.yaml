@@ -1,0 +1,1 @@
+# Nothing but a comment: an empty scene lacks the required keys.

@@ -1,0 +1,7 @@
+# Wrong type: booleans are true/false (not yes/no).
+dimension: 2
+spacing: 0.01
+time: {end: 0.003}
+geometry:
+  - {type: fluid, min: [0, 0], max: [0.1, 0.05]}
+output: {particles: yes}

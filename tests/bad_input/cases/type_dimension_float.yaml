@@ -1,0 +1,6 @@
+# Wrong type: dimension must be an integer.
+dimension: 2.5
+spacing: 0.01
+time: {end: 0.003}
+geometry:
+  - {type: fluid, min: [0, 0], max: [0.1, 0.05]}

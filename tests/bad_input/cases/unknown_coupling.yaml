@@ -1,0 +1,7 @@
+# Unknown body-fluid coupling name.
+dimension: 2
+spacing: 0.01
+time: {end: 0.003}
+mps: {coupling: momentum}
+geometry:
+  - {type: fluid, min: [0, 0], max: [0.1, 0.05]}

@@ -1,0 +1,8 @@
+# Unknown key with a typo: did you mean 'density'?
+dimension: 2
+spacing: 0.01
+time: {end: 0.003}
+fluid: {densty: 1000}
+geometry:
+  - {type: tank,  min: [0, 0], max: [0.12, 0.12]}
+  - {type: fluid, min: [0, 0], max: [0.12, 0.06]}

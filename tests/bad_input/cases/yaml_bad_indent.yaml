@@ -1,0 +1,8 @@
+# YAML syntax error: 'dt_max' is indented deeper than its sibling 'end'.
+dimension: 2
+spacing: 0.01
+time:
+  end: 0.003
+    dt_max: 0.001
+geometry:
+  - {type: fluid, min: [0, 0], max: [0.1, 0.05]}

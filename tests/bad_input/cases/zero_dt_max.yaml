@@ -1,0 +1,6 @@
+# Zero time step.
+dimension: 2
+spacing: 0.01
+time: {end: 0.003, dt_max: 0}
+geometry:
+  - {type: fluid, min: [0, 0], max: [0.1, 0.05]}

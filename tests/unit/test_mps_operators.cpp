@@ -1,0 +1,528 @@
+// LINK: tsunagi_physics
+// MPS operators (mps.hpp, method.md section 1) on perfect and perturbed lattices.
+//
+// Why so many checks are exact to rounding: on a perfect cubic (square) lattice every
+// neighbour shell is symmetric, so sum_j r_ij w / r^2 = 0 and
+// sum_j r_ij r_ij^T w / r^2 = (n0 / d) E. The MPS gradient and divergence of a linear field
+// and the Laplacian of |x|^2 (lambda is defined by the very same lattice sum) are therefore
+// exact, and the tolerances below are rounding tolerances (sums of ~30 terms, 1e-15 each).
+#include "tsunagi/mps.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using namespace tsunagi;
+
+constexpr double kReRatio = 2.1;
+
+/// A perfect lattice block of n[0] x n[1] x n[2] particles (n[1] == 1 in 2D), spacing l0,
+/// first particle at `origin`. All Fluid, all owned. Index = (i * n1 + j) * n2 + k.
+Particles latticeBlock(int dim, const int n[3], double l0, const Vec3& origin) {
+  Particles p;
+  std::int64_t id = 0;
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < (dim == 3 ? n[1] : 1); ++j)
+      for (int k = 0; k < n[2]; ++k) {
+        const Vec3 x{origin.x + i * l0, dim == 3 ? origin.y + j * l0 : 0.0, origin.z + k * l0};
+        p.append(id++, Kind::Fluid, -1, x, Vec3{});
+      }
+  p.numOwned = p.size();
+  return p;
+}
+
+std::string dimName(const ::testing::TestParamInfo<int>& info) { return info.param == 2 ? "D2" : "D3"; }
+
+std::size_t indexOf(int dim, const int n[3], int i, int j, int k) {
+  return static_cast<std::size_t>((i * (dim == 3 ? n[1] : 1) + (dim == 3 ? j : 0)) * n[2] + k);
+}
+
+// ---- latticeConstants ---------------------------------------------------------------------
+
+TEST(LatticeConstants, ThreeDimensionalValues) {
+  // Reference values from an independent lattice sum (shells 1, sqrt2, sqrt3, 2 with 6, 12,
+  // 8, 6 points); 1e-4 relative matches the 6 significant digits quoted.
+  const MpsConstants c = latticeConstants(3, 1.0, kReRatio);
+  EXPECT_EQ(c.dim, 3);
+  EXPECT_EQ(c.N0, 32);
+  EXPECT_NEAR(c.n0, 14.4186, 1e-4 * 14.4186);
+  EXPECT_NEAR(c.lambda, 1.70174, 1e-4 * 1.70174);
+  EXPECT_DOUBLE_EQ(c.re, 2.1);
+  EXPECT_DOUBLE_EQ(c.l0, 1.0);
+}
+
+TEST(LatticeConstants, TwoDimensionalValues) {
+  const MpsConstants c = latticeConstants(2, 1.0, kReRatio);
+  EXPECT_EQ(c.dim, 2);
+  EXPECT_EQ(c.N0, 12);
+  EXPECT_NEAR(c.n0, 6.5397, 1e-4 * 6.5397);
+  EXPECT_NEAR(c.lambda, 1.38835, 1e-4 * 1.38835);
+}
+
+TEST(LatticeConstants, ScalingWithSpacing) {
+  // n0 and N0 are dimensionless (w depends on r / re only); lambda is a length squared.
+  // Tolerance 1e-12: the only difference between the two sums is rounding of r = l0 sqrt(.).
+  for (int dim : {2, 3}) {
+    const MpsConstants a = latticeConstants(dim, 1.0, kReRatio);
+    for (double l0 : {0.01, 0.005, 0.37}) {
+      const MpsConstants b = latticeConstants(dim, l0, kReRatio);
+      EXPECT_EQ(b.N0, a.N0) << "dim " << dim << " l0 " << l0;
+      EXPECT_NEAR(b.n0, a.n0, 1e-12 * a.n0) << "dim " << dim << " l0 " << l0;
+      EXPECT_NEAR(b.lambda, a.lambda * l0 * l0, 1e-12 * a.lambda * l0 * l0) << "dim " << dim << " l0 " << l0;
+      EXPECT_NEAR(b.re, kReRatio * l0, 1e-15);
+    }
+  }
+}
+
+TEST(LatticeConstants, IndependentLatticeSum) {
+  // A second, independently written lattice sum over a much larger range of offsets.
+  for (int dim : {2, 3}) {
+    const double l0 = 0.01, re = kReRatio * l0;
+    double sw = 0, sr2w = 0;
+    int count = 0;
+    for (int i = -5; i <= 5; ++i)
+      for (int j = -5; j <= 5; ++j)
+        for (int k = -5; k <= 5; ++k) {
+          if (dim == 2 && j != 0) continue;
+          const double r = l0 * std::sqrt(static_cast<double>(i * i + j * j + k * k));
+          if (r <= 0 || r >= re) continue;
+          sw += re / r - 1;
+          sr2w += r * r * (re / r - 1);
+          ++count;
+        }
+    const MpsConstants c = latticeConstants(dim, l0, kReRatio);
+    EXPECT_EQ(c.N0, count);
+    EXPECT_NEAR(c.n0, sw, 1e-12 * sw);
+    EXPECT_NEAR(c.lambda, sr2w / sw, 1e-12 * sr2w / sw);
+  }
+}
+
+// ---- operators on a perfect lattice -------------------------------------------------------
+
+struct Block {
+  int dim;
+  int n[3];
+  double l0;
+  Particles p;
+  NeighbourList nl;
+  MpsConstants c;
+  std::size_t centre;
+};
+
+Block makeBlock(int dim) {
+  Block b;
+  b.dim = dim;
+  b.n[0] = dim == 3 ? 9 : 15;
+  b.n[1] = dim == 3 ? 9 : 1;
+  b.n[2] = dim == 3 ? 9 : 15;
+  b.l0 = 0.01;
+  // An offset origin so that positions are not symmetric about 0 (P = |x|^2 then has a
+  // non-zero gradient at the test particle).
+  b.p = latticeBlock(dim, b.n, b.l0, Vec3{0.123, dim == 3 ? -0.071 : 0.0, 0.047});
+  b.c = latticeConstants(dim, b.l0, kReRatio);
+  // Neighbour list with a skin, as the Domain builds it: the operators must filter r < re.
+  b.nl.build(b.p, b.c.re + 0.3 * b.l0, dim);
+  const int m0 = b.n[0] / 2, m1 = dim == 3 ? b.n[1] / 2 : 0, m2 = b.n[2] / 2;
+  b.centre = indexOf(dim, b.n, m0, m1, m2);
+  return b;
+}
+
+class PerfectLattice : public ::testing::TestWithParam<int> {};
+
+TEST_P(PerfectLattice, NumberDensityOfInteriorParticle) {
+  Block b = makeBlock(GetParam());
+  std::vector<std::int32_t> count;
+  numberDensity(b.p, b.nl, b.c, count);
+  ASSERT_EQ(count.size(), b.p.numOwned);
+  EXPECT_EQ(count[b.centre], b.c.N0);
+  // Same terms as latticeConstants, summed in another order: rounding only.
+  EXPECT_NEAR(b.p.numberDensity[b.centre], b.c.n0, 1e-12 * b.c.n0);
+  // A corner particle has fewer neighbours (sanity: the block is finite).
+  EXPECT_LT(count[0], b.c.N0);
+  EXPECT_LT(b.p.numberDensity[0], b.c.n0);
+}
+
+TEST_P(PerfectLattice, GradientOfLinearFieldIsExact) {
+  // P = P0 + a.x. Stabilised gradient: (d/n0) sum (P_j - Phat_i) r w / r^2. Subtracting
+  // Phat_i adds (P_i - Phat_i) sum r w / r^2, which vanishes on a symmetric shell, so the
+  // gradient stays exactly a (verified here: measured error ~1e-14 relative). Tolerance 1e-10
+  // relative to |a| covers rounding of the ~30-term sum.
+  Block b = makeBlock(GetParam());
+  const Vec3 a = b.dim == 3 ? Vec3{3.0e3, -2.0e3, 5.0e3} : Vec3{3.0e3, 0.0, -4.0e3};
+  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.pressure[i] = 1.0e4 + dot(a, b.p.position[i]);
+  const Vec3 g = pressureGradient(b.p, b.nl, b.c, b.centre);
+  const double tol = 1e-10 * norm(a);
+  EXPECT_NEAR(g.x, a.x, tol);
+  EXPECT_NEAR(g.y, a.y, tol);
+  EXPECT_NEAR(g.z, a.z, tol);
+  // The stabilisation is really active: the minimum neighbour pressure is below P_i.
+  double pmin = b.p.pressure[b.centre];
+  for (auto j : b.nl.of(b.centre))
+    if (norm(b.p.position[j] - b.p.position[b.centre]) < b.c.re) pmin = std::min(pmin, b.p.pressure[j]);
+  EXPECT_LT(pmin, b.p.pressure[b.centre] - 10.0);
+}
+
+TEST_P(PerfectLattice, GradientIgnoresDummyParticles) {
+  // Dummy particles carry no pressure: giving them absurd pressures must change nothing.
+  Block b = makeBlock(GetParam());
+  const Vec3 a{1.0e3, 0.0, 2.0e3};
+  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.pressure[i] = dot(a, b.p.position[i]);
+  const Vec3 g0 = pressureGradient(b.p, b.nl, b.c, b.centre);
+  // Make the neighbour just below the centre a Dummy with a huge negative pressure.
+  const std::size_t below = b.centre - 1;  // k - 1: the neighbour just below
+  b.p.kind[below] = Kind::Dummy;
+  b.p.pressure[below] = -1.0e9;
+  const Vec3 g1 = pressureGradient(b.p, b.nl, b.c, b.centre);
+  // Losing that neighbour changes the gradient by (d/n0) 20 Pa * 1.1 / l0 ~ 460 Pa/m (the
+  // stabilised form is no longer exact), but the -1e9 Pa must not enter (min or sum):
+  EXPECT_LT(norm(g1 - g0), 0.5 * norm(a));
+}
+
+TEST_P(PerfectLattice, LaplacianOfQuadraticFromPpeRow) {
+  // <lap P>_i = sum_j a_ij (P_j - P_i) with a_ij = -values (ppeRow's off-diagonals) and
+  // sum_j a_ij = diagonal when compressibility = 0. For P = |x|^2:
+  //   (2d / (lambda n0)) sum_j (|r_ij|^2 + 2 x_i.r_ij) w_ij = 2d
+  // exactly on a perfect lattice (the x_i.r_ij term cancels by symmetry, and lambda n0 is by
+  // definition sum |r|^2 w). So the MPS Laplacian has no discretisation error here; it does
+  // on irregular clouds. Measured error ~1e-13; asserted 1e-9 relative (cancellation of terms
+  // ~|x|^2/l0^2 ~ 1e3 times the result).
+  Block b = makeBlock(GetParam());
+  const int d = b.dim;
+  for (std::size_t i = 0; i < b.p.size(); ++i) {
+    b.p.pressure[i] = norm2(b.p.position[i]);
+    b.p.ppeRow[i] = static_cast<std::int64_t>(i);
+  }
+  std::vector<std::int32_t> count;
+  numberDensity(b.p, b.nl, b.c, count);
+  PpeParameters pp;
+  pp.compressibility = 0.0;
+  PpeRow row;
+  ppeRow(b.p, b.nl, b.c, pp, b.centre, row);
+  ASSERT_EQ(row.columns.size(), static_cast<std::size_t>(b.c.N0));
+  double lap = 0, sumA = 0;
+  for (std::size_t m = 0; m < row.columns.size(); ++m) {
+    const double aij = -row.values[m];
+    EXPECT_GT(aij, 0.0);
+    sumA += aij;
+    lap += aij * (b.p.pressure[static_cast<std::size_t>(row.columns[m])] - b.p.pressure[b.centre]);
+  }
+  EXPECT_NEAR(row.diagonal, sumA, 1e-12 * sumA);
+  EXPECT_NEAR(lap, 2.0 * d, 1e-9 * 2 * d);
+
+  // The same operator written directly with weight().
+  double direct = 0;
+  for (auto j : b.nl.of(b.centre)) {
+    const double r = norm(b.p.position[j] - b.p.position[b.centre]);
+    direct += (b.p.pressure[j] - b.p.pressure[b.centre]) * weight(r, b.c.re);
+  }
+  direct *= 2.0 * d / (b.c.lambda * b.c.n0);
+  EXPECT_NEAR(direct, 2.0 * d, 1e-9 * 2 * d);
+
+  // With compressibility the diagonal gains exactly rho alpha / dt^2.
+  PpeParameters pc;
+  pc.compressibility = 1e-9;
+  pc.dt = 1e-3;
+  pc.density = 1000;
+  PpeRow row2;
+  ppeRow(b.p, b.nl, b.c, pc, b.centre, row2);
+  EXPECT_NEAR(row2.diagonal - row.diagonal, 1000 * 1e-9 / 1e-6, 1e-9 * row.diagonal);
+}
+
+TEST_P(PerfectLattice, DivergenceOfLinearVelocity) {
+  // u = x (plus a constant): (d/n0) sum (r.r) w / r^2 = (d/n0) n0 = d. Rounding tolerance.
+  Block b = makeBlock(GetParam());
+  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.velocity[i] = b.p.position[i] + Vec3{0.5, -0.25, 1.0};
+  EXPECT_NEAR(velocityDivergence(b.p, b.nl, b.c, b.centre), static_cast<double>(b.dim), 1e-11 * b.dim);
+  // A solenoidal field u = (z, 0, -x) (2D and 3D): zero divergence, also exactly.
+  for (std::size_t i = 0; i < b.p.size(); ++i)
+    b.p.velocity[i] = Vec3{b.p.position[i].z, 0.0, -b.p.position[i].x};
+  EXPECT_NEAR(velocityDivergence(b.p, b.nl, b.c, b.centre), 0.0, 1e-11);
+}
+
+TEST_P(PerfectLattice, PpeSourceOfLatticeAtRest) {
+  // At rest on a perfect lattice the interior source vanishes (div u = 0, n = n0); with a
+  // compression n = 1.01 n0 the source is -gamma rho / dt^2 * 0.01, rhs = +that.
+  Block b = makeBlock(GetParam());
+  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.ppeRow[i] = static_cast<std::int64_t>(i);
+  std::vector<std::int32_t> count;
+  numberDensity(b.p, b.nl, b.c, count);
+  PpeParameters pp;
+  PpeRow row;
+  ppeRow(b.p, b.nl, b.c, pp, b.centre, row);
+  EXPECT_NEAR(row.rhs, 0.0, 1e-12 * pp.gamma * pp.density / (pp.dt * pp.dt));
+  b.p.numberDensity[b.centre] = 1.01 * b.c.n0;
+  ppeRow(b.p, b.nl, b.c, pp, b.centre, row);
+  const double expected = pp.gamma * pp.density / (pp.dt * pp.dt) * 0.01;
+  EXPECT_NEAR(row.rhs, expected, 1e-9 * expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dim, PerfectLattice, ::testing::Values(2, 3),
+                         dimName);
+
+// ---- free surface ---------------------------------------------------------------------------
+
+class FreeSurface : public ::testing::TestWithParam<int> {};
+
+TEST_P(FreeSurface, TopLayerIsSurfaceSecondLayerIsNot) {
+  // Counts for an interior column: 3D top layer 22 (of 32) < 25.6, second layer 31;
+  // 2D top 8 (of 12) < 9.6, second 11.
+  Block b = makeBlock(GetParam());
+  const int d = b.dim;
+  std::vector<std::int32_t> count;
+  numberDensity(b.p, b.nl, b.c, count);
+  markFreeSurface(b.p, count, b.c, 0.8);
+  const int top = b.n[2] - 1;
+  const int ny = d == 3 ? b.n[1] : 1;
+  const int m0 = b.n[0] / 2, m1 = d == 3 ? b.n[1] / 2 : 0;
+  EXPECT_EQ(count[indexOf(d, b.n, m0, m1, top)], d == 3 ? 22 : 8);
+  EXPECT_EQ(count[indexOf(d, b.n, m0, m1, top - 1)], d == 3 ? 31 : 11);
+  for (int i = 0; i < b.n[0]; ++i)
+    for (int j = 0; j < ny; ++j) {
+      EXPECT_EQ(b.p.surface[indexOf(d, b.n, i, j, top)], 1) << i << "," << j;
+      const bool interior = i >= 2 && i <= b.n[0] - 3 && (d == 2 || (j >= 2 && j <= ny - 3));
+      if (interior) {
+        EXPECT_EQ(b.p.surface[indexOf(d, b.n, i, j, top - 1)], 0) << i << "," << j;
+        EXPECT_EQ(b.p.surface[indexOf(d, b.n, i, j, top - 2)], 0) << i << "," << j;
+      }
+    }
+  EXPECT_EQ(b.p.surface[b.centre], 0);
+}
+
+TEST_P(FreeSurface, DummyParticlesAreNeverSurface) {
+  Block b = makeBlock(GetParam());
+  const int d = b.dim;
+  const int ny = d == 3 ? b.n[1] : 1;
+  // The whole top layer and the whole first column become dummy: they have few neighbours,
+  // but carry no pressure, so they must not be marked.
+  for (int i = 0; i < b.n[0]; ++i)
+    for (int j = 0; j < ny; ++j) b.p.kind[indexOf(d, b.n, i, j, b.n[2] - 1)] = Kind::Dummy;
+  for (int k = 0; k < b.n[2]; ++k) b.p.kind[indexOf(d, b.n, 0, 0, k)] = Kind::Dummy;
+  std::vector<std::int32_t> count;
+  numberDensity(b.p, b.nl, b.c, count);
+  markFreeSurface(b.p, count, b.c, 0.8);
+  std::size_t dummies = 0;
+  for (std::size_t i = 0; i < b.p.numOwned; ++i)
+    if (b.p.kind[i] == Kind::Dummy) {
+      ++dummies;
+      EXPECT_EQ(b.p.surface[i], 0) << "dummy " << i << " count " << count[i];
+    }
+  EXPECT_GT(dummies, 10u);
+  // Wall particles (they have a pressure) are marked like fluid ones.
+  Block w = makeBlock(GetParam());
+  for (auto& k : w.p.kind) k = Kind::Wall;
+  numberDensity(w.p, w.nl, w.c, count);
+  markFreeSurface(w.p, count, w.c, 0.8);
+  EXPECT_EQ(w.p.surface[indexOf(d, w.n, w.n[0] / 2, d == 3 ? w.n[1] / 2 : 0, w.n[2] - 1)], 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dim, FreeSurface, ::testing::Values(2, 3),
+                         dimName);
+
+// ---- PPE row symmetry -----------------------------------------------------------------------
+
+class PpeSymmetry : public ::testing::TestWithParam<int> {};
+
+TEST_P(PpeSymmetry, CoefficientsSymmetricAndDiagonallyDominant) {
+  const int d = GetParam();
+  const int n[3] = {7, d == 3 ? 6 : 1, 8};
+  const double l0 = 0.01;
+  Particles p = latticeBlock(d, n, l0, Vec3{0, 0, 0});
+  std::mt19937_64 rng(12345 + d);
+  std::uniform_real_distribution<double> u(-0.2 * l0, 0.2 * l0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.position[i] += Vec3{u(rng), d == 3 ? u(rng) : 0.0, u(rng)};
+    p.velocity[i] = Vec3{u(rng) * 100, d == 3 ? u(rng) * 100 : 0.0, u(rng) * 100};
+  }
+  // Bottom layer dummy, one column of walls: a mix of kinds like a real tank.
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j) p.kind[indexOf(d, n, i, j, 0)] = Kind::Dummy;
+  for (int k = 1; k < n[2]; ++k) p.kind[indexOf(d, n, 0, 0, k)] = Kind::Wall;
+  const MpsConstants c = latticeConstants(d, l0, kReRatio);
+  NeighbourList nl;
+  nl.build(p, c.re + 0.3 * l0, d);
+  std::vector<std::int32_t> count;
+  numberDensity(p, nl, c, count);
+  markFreeSurface(p, count, c, 0.8);
+  std::size_t rows = 0, surface = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool isRow = hasPressure(p.kind[i]) && !p.surface[i];
+    p.ppeRow[i] = isRow ? static_cast<std::int64_t>(i) : -1;
+    rows += isRow;
+    surface += p.surface[i];
+  }
+  ASSERT_GT(rows, 20u);
+  ASSERT_GT(surface, 5u);
+
+  PpeParameters pp;
+  std::map<std::pair<std::int64_t, std::int64_t>, double> offdiag;
+  std::map<std::int64_t, double> diag;
+  PpeRow row;
+  std::size_t strictlyDominant = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.ppeRow[i] < 0) continue;
+    ppeRow(p, nl, c, pp, i, row);
+    ASSERT_EQ(row.columns.size(), row.values.size());
+    double offSum = 0;
+    for (std::size_t m = 0; m < row.columns.size(); ++m) {
+      EXPECT_NE(row.columns[m], p.ppeRow[i]) << "diagonal entry among the columns";
+      EXPECT_LT(row.values[m], 0.0);
+      const auto key = std::make_pair(p.ppeRow[i], row.columns[m]);
+      EXPECT_EQ(offdiag.count(key), 0u) << "duplicate column";
+      offdiag[key] = row.values[m];
+      offSum += std::fabs(row.values[m]);
+    }
+    diag[p.ppeRow[i]] = row.diagonal;
+    EXPECT_GE(row.diagonal, offSum) << "row " << i;
+    // The compressibility term alone makes every row strictly dominant.
+    const double alphaTerm = pp.density * pp.compressibility / (pp.dt * pp.dt);
+    EXPECT_GE(row.diagonal - offSum, alphaTerm * (1 - 1e-9)) << "row " << i;
+    if (row.diagonal - offSum > 2 * alphaTerm) ++strictlyDominant;  // has surface neighbours
+  }
+  EXPECT_GT(strictlyDominant, 0u);
+  for (const auto& [key, v] : offdiag) {
+    const auto it = offdiag.find({key.second, key.first});
+    ASSERT_NE(it, offdiag.end()) << "a(" << key.first << "," << key.second << ") has no transpose";
+    EXPECT_EQ(it->second, v) << "a(" << key.first << "," << key.second << ")";  // bitwise
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Dim, PpeSymmetry, ::testing::Values(2, 3),
+                         dimName);
+
+// ---- collisions -----------------------------------------------------------------------------
+
+Particles pair(Kind kj, const Vec3& xj, const Vec3& vi, const Vec3& vj) {
+  Particles p;
+  p.append(0, Kind::Fluid, -1, Vec3{0.1, 0.2, 0.3}, vi);
+  p.append(1, kj, -1, Vec3{0.1, 0.2, 0.3} + xj, vj);
+  p.numOwned = 2;
+  return p;
+}
+
+TEST(Collide, ApproachingFluidPairSeparatesAndConservesMomentum) {
+  const double l0 = 0.01, e = 0.2, dt = 1e-3;
+  // Oblique: the pair axis is (3, 0, 4)/5, tangential velocity components must survive.
+  const Vec3 axis{0.6, 0.0, 0.8};
+  const Vec3 vi{1.0, 0.5, 0.3}, vj{-0.8, 0.1, -1.2};
+  Particles p = pair(Kind::Fluid, axis * (0.4 * l0), vi, vj);
+  const Vec3 x0 = p.position[0], x1 = p.position[1];
+  NeighbourList nl;
+  nl.build(p, 2.1 * l0, 3);
+  const double relBefore = dot(vj - vi, axis);
+  ASSERT_LT(relBefore, 0);
+  EXPECT_EQ(collide(p, nl, 0.5 * l0, e, dt), 2u);  // counted from both sides
+  const Vec3 wi = p.velocity[0], wj = p.velocity[1];
+  const double relAfter = dot(wj - wi, axis);
+  EXPECT_GE(relAfter, 0.0);
+  // Restitution: normal relative velocity reversed and scaled by e (1e-12: rounding).
+  EXPECT_NEAR(relAfter, -e * relBefore, 1e-12);
+  const Vec3 mom = (vi + vj) - (wi + wj);
+  EXPECT_NEAR(norm(mom), 0.0, 1e-14);
+  // Tangential components unchanged.
+  const Vec3 ti = vi - axis * dot(vi, axis), tj = vj - axis * dot(vj, axis);
+  EXPECT_NEAR(norm(ti - (wi - axis * dot(wi, axis))), 0.0, 1e-14);
+  EXPECT_NEAR(norm(tj - (wj - axis * dot(wj, axis))), 0.0, 1e-14);
+  // Positions move by the velocity change times dt.
+  EXPECT_NEAR(norm(p.position[0] - (x0 + (wi - vi) * dt)), 0.0, 1e-15);
+  EXPECT_NEAR(norm(p.position[1] - (x1 + (wj - vj) * dt)), 0.0, 1e-15);
+}
+
+TEST(Collide, RecedingOrDistantPairsUntouched) {
+  const double l0 = 0.01;
+  // Receding (close, moving apart).
+  Particles p = pair(Kind::Fluid, Vec3{0.3 * l0, 0, 0}, Vec3{-1, 0.2, 0}, Vec3{1, 0, 0});
+  const Particles before = p;
+  NeighbourList nl;
+  nl.build(p, 2.1 * l0, 3);
+  EXPECT_EQ(collide(p, nl, 0.5 * l0, 0.2, 1e-3), 0u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(p.velocity[i].x, before.velocity[i].x);
+    EXPECT_EQ(p.velocity[i].y, before.velocity[i].y);
+    EXPECT_EQ(p.position[i].x, before.position[i].x);
+  }
+  // Approaching but farther than the collision distance.
+  Particles q = pair(Kind::Fluid, Vec3{0.6 * l0, 0, 0}, Vec3{1, 0, 0}, Vec3{-1, 0, 0});
+  nl.build(q, 2.1 * l0, 3);
+  EXPECT_EQ(collide(q, nl, 0.5 * l0, 0.2, 1e-3), 0u);
+  EXPECT_EQ(q.velocity[0].x, 1.0);
+  EXPECT_EQ(q.velocity[1].x, -1.0);
+}
+
+TEST(Collide, WallActsAsInfiniteMass) {
+  const double l0 = 0.01, e = 0.2;
+  Particles p = pair(Kind::Wall, Vec3{0.4 * l0, 0, 0}, Vec3{1, 0, 0.7}, Vec3{0, 0, 0});
+  NeighbourList nl;
+  nl.build(p, 2.1 * l0, 3);
+  EXPECT_EQ(collide(p, nl, 0.5 * l0, e, 1e-3), 1u);
+  EXPECT_NEAR(p.velocity[0].x, -e * 1.0, 1e-12);
+  EXPECT_NEAR(p.velocity[0].z, 0.7, 1e-15);
+  EXPECT_EQ(p.velocity[1].x, 0.0);  // the wall does not move
+}
+
+// ---- pressure interaction force (paper eq. 15) ---------------------------------------------
+
+class InteractionForce : public ::testing::TestWithParam<int> {};
+
+TEST_P(InteractionForce, UniformPressureOnFlatFaceGivesP) {
+  // Body half-space z < 0 (Rigid, group 0) under fluid z > 0, uniform P everywhere. For one
+  // column of body particles, sum_i F_i = -V d/(Cn n0) 2P sum_{s_z > 0} s_z (s_z l0) w / r^2
+  // (an offset s with s_z > 0 crosses the face from s_z body particles of the column)
+  // = -V d/(Cn n0) 2P (n0 / (2 d l0)) = -P l0^(d-1) / Cn: pressure P on the face area.
+  // Exact on the lattice; 1e-10 relative is rounding.
+  const int d = GetParam();
+  const double l0 = 0.01, P = 1234.5;
+  const int nx = 7, ny = d == 3 ? 7 : 1, nz = 8;  // z layers k = -4..3
+  Particles p;
+  std::int64_t id = 0;
+  std::vector<std::size_t> column;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = -nz / 2; k < nz / 2; ++k) {
+        const Vec3 x{(i + 0.5) * l0, d == 3 ? (j + 0.5) * l0 : 0.0, (k + 0.5) * l0};
+        const bool body = k < 0;
+        const std::size_t at = p.append(id++, body ? Kind::Rigid : Kind::Fluid, body ? 0 : -1, x, Vec3{});
+        p.pressure[at] = P;
+        if (body && i == nx / 2 && (d == 2 || j == ny / 2)) column.push_back(at);
+      }
+  p.numOwned = p.size();
+  ASSERT_EQ(column.size(), 4u);
+  const MpsConstants c = latticeConstants(d, l0, kReRatio);
+  NeighbourList nl;
+  nl.build(p, c.re + 0.3 * l0, d);
+  const double area = d == 3 ? l0 * l0 : l0;
+  for (double cn : {1.0, 0.8}) {
+    Vec3 F;
+    for (std::size_t i : column) F += pressureInteractionForce(p, nl, c, i, cn);
+    EXPECT_NEAR(F.z / area, -P / cn, 1e-10 * P) << "Cn " << cn;
+    EXPECT_NEAR(F.x / area, 0.0, 1e-10 * P) << "Cn " << cn;
+    EXPECT_NEAR(F.y / area, 0.0, 1e-10 * P) << "Cn " << cn;
+  }
+  // The deepest particle of the column (3.5 l0 below the face) feels nothing.
+  const Vec3 deep = pressureInteractionForce(p, nl, c, column.front(), 1.0);
+  EXPECT_EQ(norm(deep), 0.0);
+  // A second body (group 1) is "other phase": retagging the fluid as body 1 leaves F as is;
+  // retagging it as body 0 makes every pair internal, F = 0.
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::Fluid) { p.kind[i] = Kind::Rigid; p.group[i] = 1; }
+  Vec3 F1;
+  for (std::size_t i : column) F1 += pressureInteractionForce(p, nl, c, i, 1.0);
+  EXPECT_NEAR(F1.z / area, -P, 1e-10 * P);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.group[i] == 1) p.group[i] = 0;
+  Vec3 F0;
+  for (std::size_t i : column) F0 += pressureInteractionForce(p, nl, c, i, 1.0);
+  EXPECT_EQ(norm(F0), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dim, InteractionForce, ::testing::Values(2, 3),
+                         dimName);
+
+}  // namespace
