@@ -8,6 +8,8 @@ JOBS="${TSUNAGI_JOBS:-$(nproc)}"
 # Open MPI refuses to run as root and to oversubscribe unless told; CI runs as root on 2 cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
+# Oversubscribed ranks (3 on 2 cores) must yield instead of spinning while they wait.
+export OMPI_MCA_mpi_yield_when_idle=1
 # No shared-memory single-copy (CMA) in containers without ptrace rights.
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 

@@ -8,6 +8,7 @@ find_package(GTest REQUIRED)
 set(TSUNAGI_TEST_ENV
   "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_btl_vader_single_copy_mechanism=none"
+  "OMPI_MCA_mpi_yield_when_idle=1"
   "TSUNAGI_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "TSUNAGI_EXE=$<TARGET_FILE:tsunagi>")
 
 # A line "// LINK: tsunagi_core" in a test picks the libraries it needs (default: tsunagi_app).

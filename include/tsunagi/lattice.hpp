@@ -29,7 +29,17 @@ Box simulationDomain(const SceneSpec& scene);
 /// generate disjoint slabs; the decomposition then sends each particle to its owner).
 /// All generated particles are appended as owned. Rigid particles get group = body index,
 /// paddle particles group = wave-maker index (kind Wall/Dummy), others -1.
-void generateParticles(const SceneSpec& scene, int part, int parts, Particles& out);
+/// What the generation of one slab found wrong (the caller reduces over ranks): lattice
+/// points of a body taken by a wall/solid/paddle, and points inside two bodies.
+struct GenerationReport {
+  std::vector<std::int64_t> bodyInSolid;     // per body
+  std::vector<std::int64_t> bodyPairOverlap; // nb x nb, [a * nb + b] for a < b
+};
+void generateParticles(const SceneSpec& scene, int part, int parts, Particles& out,
+                       GenerationReport* report = nullptr);
+
+/// Axis-aligned bounds of a body's shape.
+Box bodyBounds(const BodySpec& b);
 
 /// Which kind a lattice point gets (or none): exposed for tests.
 struct PointClass { bool exists; Kind kind; std::int32_t group; };

@@ -100,7 +100,25 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
   c_ = latticeConstants(scene_.dimension, scene_.spacing, scene_.mps.reRatio);
   for (const auto& g : scene_.geometry) hasFluid_ |= g.type == GeometryType::FluidBox;
 
-  generateParticles(scene_, rank_, size_, p_);
+  GenerationReport report;
+  generateParticles(scene_, rank_, size_, p_, &report);
+  if (!scene_.bodies.empty()) {
+    TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, report.bodyInSolid.data(), static_cast<int>(report.bodyInSolid.size()),
+                              MPI_INT64_T, MPI_SUM, comm_));
+    TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, report.bodyPairOverlap.data(), static_cast<int>(report.bodyPairOverlap.size()),
+                              MPI_INT64_T, MPI_SUM, comm_));
+    const std::size_t nb = scene_.bodies.size();
+    for (std::size_t b = 0; b < nb; ++b)
+      if (report.bodyInSolid[b] > 0)
+        throw SceneError(scene_.bodies[b].where + ": body '" + scene_.bodies[b].name + "' overlaps a wall (" +
+                         std::to_string(report.bodyInSolid[b]) + " lattice points of it lie in a tank wall, solid or paddle)");
+    for (std::size_t a = 0; a < nb; ++a)
+      for (std::size_t b = a + 1; b < nb; ++b)
+        if (report.bodyPairOverlap[a * nb + b] > 0)
+          throw SceneError(scene_.bodies[b].where + ": bodies '" + scene_.bodies[a].name + "' and '" +
+                           scene_.bodies[b].name + "' overlap (" + std::to_string(report.bodyPairOverlap[a * nb + b]) +
+                           " lattice points)");
+  }
   domain_ = std::make_unique<Domain>(comm_, simulationDomain(scene_), scene_.domain.periodic, scene_.dimension,
                                      c_.re, scene_.mps.skin * scene_.spacing, scene_.mps.repartitionImbalance);
   domain_->distribute(p_);

@@ -395,6 +395,11 @@ void Simulation::restoreCheckpoint(const std::string& file) {
   ppeSolves_ = integer("ppe_solves");
   ppeIterationsMax_ = integer("ppe_iterations_max");
   forceRebuild_ = false;  // restored above with a rebuild, as the straight run does after a checkpoint
+  // Number densities and surface flags for the diagnostics of the restored state.
+  if (hasFluid_) {
+    numberDensity(p_, domain_->neighbours(), c_, neighbourCount_);
+    markFreeSurface(p_, neighbourCount_, c_, scene_.mps.surfaceThreshold);
+  }
   // The XDMF index lists the files written before the checkpoint.
   for (long k = 0; k < outputIndex_; ++k) {
     char name[64];

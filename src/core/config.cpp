@@ -766,6 +766,8 @@ void Config::fail(const std::string& key, const std::string& message) const {
       n = next;
     }
   }
+  // A value set by --set is reported as the override, not as the file line it replaced.
+  if (!n->loc.override.empty()) at.override = n->loc.override;
   raise(im, at, keyMsg(join(node_->path, key), message));
 }
 

@@ -117,11 +117,7 @@ LatticeBox latticeBounds(const SceneSpec& s) {
   };
   for (const auto& g : s.geometry) grow(g.box, g.type == GeometryType::Tank ? layers * l0 : 0.0);
   for (const auto& w : s.waveMakers) grow(w.paddle, 0.0);
-  for (const auto& b : s.bodies) {
-    Vec3 half = b.shape == BodyShape::Box ? 0.5 * b.size : Vec3{b.radius, b.radius, b.radius};
-    if (b.shape == BodyShape::Cylinder) half[b.axis] = std::max(b.radius, 0.5 * b.length);
-    grow(Box{b.center - half, b.center + half}, 0.0);
-  }
+  for (const auto& b : s.bodies) grow(bodyBounds(b), 0.0);
   LatticeBox box{};
   for (int k = 0; k < 3; ++k) {
     if (!active(s, k)) { box.lo[k] = 0; box.n[k] = 1; continue; }
@@ -161,8 +157,19 @@ Box simulationDomain(const SceneSpec& s) {
   return d;
 }
 
-void generateParticles(const SceneSpec& s, int part, int parts, Particles& out) {
+Box bodyBounds(const BodySpec& b) {
+  Vec3 half = b.shape == BodyShape::Box ? 0.5 * b.size : Vec3{b.radius, b.radius, b.radius};
+  if (b.shape == BodyShape::Cylinder) half[b.axis] = std::max(b.radius, 0.5 * b.length);
+  return Box{b.center - half, b.center + half};
+}
+
+void generateParticles(const SceneSpec& s, int part, int parts, Particles& out, GenerationReport* report) {
   const LatticeBox lb = latticeBounds(s);
+  const std::size_t nb = s.bodies.size();
+  if (report) {
+    report->bodyInSolid.assign(nb, 0);
+    report->bodyPairOverlap.assign(nb * nb, 0);
+  }
   const double l0 = s.spacing;
   const std::int64_t i0 = lb.n[0] * part / parts, i1 = lb.n[0] * (part + 1) / parts;
   for (std::int64_t i = i0; i < i1; ++i)
@@ -171,6 +178,15 @@ void generateParticles(const SceneSpec& s, int part, int parts, Particles& out) 
         Vec3 p{(lb.lo[0] + i + 0.5) * l0, 0.0, (lb.lo[2] + k + 0.5) * l0};
         if (active(s, 1)) p.y = (lb.lo[1] + j + 0.5) * l0;
         const PointClass pc = classifyPoint(s, p);
+        if (report && nb > 0) {
+          int first = -1;
+          for (std::size_t b = 0; b < nb; ++b) {
+            if (!insideBody(s, s.bodies[b], p)) continue;
+            if (pc.kind == Kind::Wall || pc.kind == Kind::Dummy || !pc.exists) ++report->bodyInSolid[b];
+            if (first >= 0) ++report->bodyPairOverlap[static_cast<std::size_t>(first) * nb + b];
+            else first = static_cast<int>(b);
+          }
+        }
         if (!pc.exists) continue;
         const std::int64_t gid = (i * lb.n[1] + j) * lb.n[2] + k;
         Vec3 v{};

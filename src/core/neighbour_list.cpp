@@ -14,12 +14,15 @@ void NeighbourList::build(const Particles& p, double cutoff, int dimension) {
   Vec3 lo = p.position[0], hi = p.position[0];
   for (const Vec3& x : p.position)
     for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], x[k]); hi[k] = std::max(hi[k], x[k]); }
+  // Bins a hair wider than the cutoff: rounding in the bin index must never put a pair
+  // closer than the cutoff two bins apart.
+  const double edge = cutoff * (1.0 + 1e-12);
   long nb[3];
-  for (int k = 0; k < 3; ++k) nb[k] = std::max(1L, static_cast<long>((hi[k] - lo[k]) / cutoff) + 1);
+  for (int k = 0; k < 3; ++k) nb[k] = std::max(1L, static_cast<long>((hi[k] - lo[k]) / edge) + 1);
   if (dimension == 2) nb[1] = 1;
   const std::size_t nbins = static_cast<std::size_t>(nb[0] * nb[1] * nb[2]);
   auto binCoord = [&](const Vec3& x, int k) {
-    return std::min(nb[k] - 1, static_cast<long>((x[k] - lo[k]) / cutoff));
+    return std::min(nb[k] - 1, static_cast<long>((x[k] - lo[k]) / edge));
   };
   auto binOf = [&](const Vec3& x) {
     return static_cast<std::size_t>((binCoord(x, 0) * nb[1] + binCoord(x, 1)) * nb[2] + binCoord(x, 2));

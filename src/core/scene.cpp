@@ -1,6 +1,8 @@
 // Scene file -> SceneSpec. Keys, units and defaults: docs/scene.md.
 #include "tsunagi/scene.hpp"
 
+#include "tsunagi/lattice.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -14,14 +16,13 @@ Vec3 toVec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 /// give [x, z] (or [x, y, z] with y ignored).
 Vec3 requirePoint(const Config& c, const std::string& key, int dim) {
   if (dim == 2) {
-    std::vector<double> v;
-    try {
-      v = c.requireVector(key, 2);
-      return {v[0], 0.0, v[1]};
-    } catch (const SceneError&) {
-      v = c.requireVector(key, 3);  // the error of a 3-vector names the key as well
+    // [x, z]; [x, y, z] is accepted with y ignored. Errors speak of the 2-vector form.
+    if (c.list(key).size() == 3) {
+      const auto v = c.requireVector(key, 3);
       return {v[0], 0.0, v[2]};
     }
+    const auto v = c.requireVector(key, 2);
+    return {v[0], 0.0, v[1]};
   }
   return toVec3(c.requireVector(key, 3));
 }
@@ -134,6 +135,7 @@ SceneSpec parseScene(const Config& c) {
     p.collisionDistance = positive(m, "collision_distance", m.get<double>("collision_distance", p.collisionDistance));
     if (p.collisionDistance >= 1.0) m.fail("collision_distance", "must be below 1 (a fraction of l0)");
     p.collisionRestitution = nonNegative(m, "collision_restitution", m.get<double>("collision_restitution", p.collisionRestitution));
+    if (p.collisionRestitution > 1.0) m.fail("collision_restitution", "must lie in [0, 1]");
     p.skin = nonNegative(m, "skin", m.get<double>("skin", p.skin));
     p.repartitionImbalance = m.get<double>("repartition_imbalance", p.repartitionImbalance);
     if (p.repartitionImbalance <= 1.0) m.fail("repartition_imbalance", "must exceed 1");
@@ -296,6 +298,9 @@ SceneSpec parseScene(const Config& c) {
     if (s.checkpoint.keep < 1) k.fail("keep", "must be at least 1");
   }
   s.petscOptions = c.scalarEntries("petsc");
+  for (const auto& [key, value] : s.petscOptions)
+    if (!key.empty() && key[0] == '-')
+      c.fail("petsc." + key, "give the option name without the leading '-' (e.g. ppe_ksp_rtol)");
 
   // Cross-checks that need the whole scene.
   if (s.geometry.empty() && s.bodies.empty()) c.fail("geometry", "the scene has no geometry and no bodies: nothing to simulate");
@@ -303,6 +308,32 @@ SceneSpec parseScene(const Config& c) {
   for (const auto& g : s.geometry) anyFluid |= g.type == GeometryType::FluidBox;
   if (!anyFluid && s.bodies.empty()) c.fail("geometry", "the scene has no fluid and no bodies");
   if (s.time.dtMax > s.time.end) c.child("time").fail("dt_max", "exceeds time.end");
+  if (s.domain.given) {
+    // Everything must lie inside the given domain along its non-periodic axes.
+    auto inside = [&](const Box& b) {
+      for (int k = 0; k < 3; ++k) {
+        if ((dim == 2 && k == 1) || s.domain.periodic[k]) continue;
+        if (b.lo[k] < s.domain.box.lo[k] - 1e-12 || b.hi[k] > s.domain.box.hi[k] + 1e-12) return false;
+      }
+      return true;
+    };
+    const double wall = wallLayers(s) * s.spacing;
+    const auto geometry = c.list("geometry");
+    for (std::size_t g = 0; g < s.geometry.size(); ++g) {
+      Box b = s.geometry[g].box;
+      const char* what = "the fluid box";
+      if (s.geometry[g].type == GeometryType::Tank) {
+        what = "the tank (with its walls)";
+        for (int k = 0; k < 3; ++k) { b.lo[k] -= wall; if (k != 2) b.hi[k] += wall; }
+      } else if (s.geometry[g].type == GeometryType::SolidBox) {
+        what = "the solid box";
+      }
+      if (!inside(b)) c.fail("geometry." + std::to_string(g), std::string(what) + " extends outside the simulation domain");
+    }
+    for (std::size_t b = 0; b < s.bodies.size(); ++b)
+      if (!inside(bodyBounds(s.bodies[b])))
+        throw SceneError(s.bodies[b].where + ": body '" + s.bodies[b].name + "' extends outside the simulation domain");
+  }
 
   c.rejectUnknownKeys();
   s.text = c.dump();

@@ -1,6 +1,8 @@
 #include "tsunagi/pressure_solver.hpp"
 
 #include <stdexcept>
+
+#include "tsunagi/config.hpp"
 #include <vector>
 
 namespace tsunagi {
@@ -49,7 +51,13 @@ PressureSolver::PressureSolver(MPI_Comm comm) : comm_(comm) {
   TSUNAGI_PETSC(PCHYPRESetType(pc, "boomeramg"));
   TSUNAGI_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
   TSUNAGI_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
-  TSUNAGI_PETSC(KSPSetFromOptions(ksp_));  // -ppe_* options on the command line win
+  // -ppe_* options from the command line (and the scene's petsc: block) win over the defaults.
+  if (KSPSetFromOptions(ksp_) != PETSC_SUCCESS) {
+    const char* text = nullptr;
+    PetscErrorMessage(PETSC_ERR_ARG_WRONG, &text, nullptr);
+    throw SceneError("PETSc rejected an option of the pressure solver: check the scene's petsc: block and the "
+                     "-ppe_ options on the command line (run with -help to list them)");
+  }
 }
 
 PressureSolver::~PressureSolver() {
@@ -117,11 +125,13 @@ PpeResult PressureSolver::solve(Particles& p, const NeighbourList& nl, const Mps
     const std::size_t i = rowParticle[r];
     ppeRow(p, nl, c, pp, i, row_);
     const PetscInt gi = static_cast<PetscInt>(p.ppeRow[i]);
-    TSUNAGI_PETSC(MatSetValue(A_, gi, gi, row_.diagonal, INSERT_VALUES));
+    // ADD_VALUES: in a periodic direction narrower than 2 re a particle sees two images of
+    // the same neighbour (or of itself), and their coefficients must add up.
+    TSUNAGI_PETSC(MatSetValue(A_, gi, gi, row_.diagonal, ADD_VALUES));
     if (!row_.columns.empty()) {
       static_assert(sizeof(PetscInt) == sizeof(std::int64_t) || sizeof(PetscInt) == 4);
       std::vector<PetscInt> cols(row_.columns.begin(), row_.columns.end());
-      TSUNAGI_PETSC(MatSetValues(A_, 1, &gi, static_cast<PetscInt>(cols.size()), cols.data(), row_.values.data(), INSERT_VALUES));
+      TSUNAGI_PETSC(MatSetValues(A_, 1, &gi, static_cast<PetscInt>(cols.size()), cols.data(), row_.values.data(), ADD_VALUES));
     }
     bArr[r] = row_.rhs;
     xArr[r] = p.pressure[i];

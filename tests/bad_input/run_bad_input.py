@@ -15,15 +15,17 @@ in the fragment:
     {case}        cases/NAME.yaml
     {good}        cases/good.yaml (a valid tiny 2D scene)
     {out}         a fresh output directory path in the case's scratch directory (not created)
-    {tmp}         the case's scratch directory (also the working directory of the run)
+    {tmp}         the working directory of the run (empty, private to the case)
     {emptydir}    an existing, empty directory
     {checkpoint}  a complete checkpoint of {good} (made once, on 1 rank, before the cases)
     {truncdir}    a directory holding only a truncated copy of {checkpoint}
     {truncated}   a truncated copy of {checkpoint}
 
-Checks per case: the exit code; the fragment occurs exactly once in stdout+stderr (on any
-number of ranks: an error is reported once, by rank 0), and so does "tsunagi: error"; no
-crash signature; within the timeout (a hang is a failure). For exit codes 2 and 3 (usage,
+Checks per case: every rank exits by itself with the expected code (a wrapper records each
+rank's code; mpirun is told not to kill the others when one fails); the fragment occurs
+exactly once in stdout+stderr (on any number of ranks: an error is reported once, by rank 0)
+and "tsunagi: error" at most once; no crash signature; within the timeout (a hang is a
+failure). For exit codes 2 and 3 (usage,
 scene errors) nothing may be written: {out} must not exist and the working directory must
 stay empty (no output directory, no partial file, no core dump).
 

@@ -170,20 +170,65 @@ TEST_P(PerfectLattice, GradientOfLinearFieldIsExact) {
   EXPECT_LT(pmin, b.p.pressure[b.centre] - 10.0);
 }
 
-TEST_P(PerfectLattice, GradientIgnoresDummyParticles) {
-  // Dummy particles carry no pressure: giving them absurd pressures must change nothing.
+TEST_P(PerfectLattice, GradientIncludesDummyNeighbours) {
+  // Dummy particles are part of the gradient stencil (mps.hpp: they carry the pressure
+  // extrapolated from the wall). With the linear field on the dummies too the stencil is
+  // complete and the gradient exact; a wrong dummy pressure must show up.
   Block b = makeBlock(GetParam());
   const Vec3 a{1.0e3, 0.0, 2.0e3};
   for (std::size_t i = 0; i < b.p.size(); ++i) b.p.pressure[i] = dot(a, b.p.position[i]);
-  const Vec3 g0 = pressureGradient(b.p, b.nl, b.c, b.centre);
-  // Make the neighbour just below the centre a Dummy with a huge negative pressure.
-  const std::size_t below = b.centre - 1;  // k - 1: the neighbour just below
+  const std::size_t below = b.centre - 1;  // the neighbour just below (k - 1), r = l0
   b.p.kind[below] = Kind::Dummy;
-  b.p.pressure[below] = -1.0e9;
+  const Vec3 g0 = pressureGradient(b.p, b.nl, b.c, b.centre);
+  EXPECT_NEAR(norm(g0 - a), 0.0, 1e-10 * norm(a));
+  // Zero pressure on that dummy: it becomes the minimum, Phat = 0 - ..., and its term
+  // (d/n0) (0 - Phat) (-l0 e_z) 1.1 / l0^2 changes the gradient by hundreds of Pa/m.
+  b.p.pressure[below] = b.p.pressure[b.centre] - 1.0e3;
   const Vec3 g1 = pressureGradient(b.p, b.nl, b.c, b.centre);
-  // Losing that neighbour changes the gradient by (d/n0) 20 Pa * 1.1 / l0 ~ 460 Pa/m (the
-  // stabilised form is no longer exact), but the -1e9 Pa must not enter (min or sum):
-  EXPECT_LT(norm(g1 - g0), 0.5 * norm(a));
+  EXPECT_GT(norm(g1 - a), 0.1 * norm(a));
+}
+
+TEST_P(PerfectLattice, DummyPressureExtrapolatedFromWalls) {
+  // Dummy pressure = sum_w w_ij P_j / sum_w w_ij over Wall particles within re; no wall
+  // within re gives 0. Fluid and wall pressures are untouched. Rounding tolerance.
+  Block b = makeBlock(GetParam());
+  const int d = b.dim;
+  const int ny = d == 3 ? b.n[1] : 1;
+  // Bottom two layers dummy, third layer wall, rest fluid; P = 1000 + 10 * index.
+  for (int i = 0; i < b.n[0]; ++i)
+    for (int j = 0; j < ny; ++j) {
+      b.p.kind[indexOf(d, b.n, i, j, 0)] = Kind::Dummy;
+      b.p.kind[indexOf(d, b.n, i, j, 1)] = Kind::Dummy;
+      b.p.kind[indexOf(d, b.n, i, j, 2)] = Kind::Wall;
+    }
+  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.pressure[i] = 1000.0 + 10.0 * static_cast<double>(i);
+  const Particles before = b.p;
+  extrapolateDummyPressure(b.p, b.nl, b.c);
+  for (std::size_t i = 0; i < b.p.size(); ++i) {
+    if (b.p.kind[i] != Kind::Dummy) {
+      EXPECT_EQ(b.p.pressure[i], before.pressure[i]) << i;
+      continue;
+    }
+    double sum = 0, wsum = 0;
+    for (std::size_t j = 0; j < b.p.size(); ++j) {
+      if (b.p.kind[j] != Kind::Wall) continue;
+      const double w = weight(norm(b.p.position[j] - b.p.position[i]), b.c.re);
+      sum += w * before.pressure[j];
+      wsum += w;
+    }
+    const double want = wsum > 0 ? sum / wsum : 0.0;
+    EXPECT_NEAR(b.p.pressure[i], want, 1e-12 * std::max(1.0, std::fabs(want))) << i;
+  }
+  // The bottom layer is 2 l0 below the wall layer: only the wall particle straight above
+  // is within re (the diagonal ones are at sqrt5 l0 > 2.1 l0), so it copies its pressure.
+  const std::size_t bottom = indexOf(d, b.n, b.n[0] / 2, d == 3 ? b.n[1] / 2 : 0, 0);
+  EXPECT_EQ(b.p.pressure[bottom], before.pressure[bottom + 2]);
+  // A dummy with no wall within re gets 0.
+  Block e = makeBlock(GetParam());
+  for (std::size_t i = 0; i < e.p.size(); ++i) e.p.pressure[i] = 5.0;
+  e.p.kind[e.centre] = Kind::Dummy;
+  extrapolateDummyPressure(e.p, e.nl, e.c);
+  EXPECT_EQ(e.p.pressure[e.centre], 0.0);
 }
 
 TEST_P(PerfectLattice, LaplacianOfQuadraticFromPpeRow) {

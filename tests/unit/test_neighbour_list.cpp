@@ -174,13 +174,10 @@ TEST_P(NeighbourListTest, RebuildAfterMotionAndDegenerateExtent) {
   EXPECT_EQ(nl.of(1)[0], 0u);
 }
 
-// Known bug (reported, not fixed here): bins have edge exactly `cutoff`, and the bin
-// coordinate floor((x - lo) / cutoff) is rounded, so two particles whose distance is a few
-// ulps below the cutoff can land two bins apart and the 27-bin stencil misses the pair.
-// Harmless for the solver (it builds with re + skin and uses only r < re), but it breaks
-// the documented contract "all pairs with r < cutoff". Run with
-// --gtest_also_run_disabled_tests to reproduce.
-TEST(NeighbourListEdgeCase, DISABLED_PairJustBelowCutoffAcrossBinBoundary) {
+// Regression: with bins exactly `cutoff` wide, rounding in floor((x - lo) / cutoff) could put
+// two particles a few ulps closer than the cutoff two bins apart, and the 27-bin stencil
+// missed the pair. Bins are now a hair wider than the cutoff.
+TEST(NeighbourListEdgeCase, PairJustBelowCutoffAcrossBinBoundary) {
   const double c = 0.041761560915686807, lo = -0.82109361271069092;
   const double x1 = 0.34823009292853968, x2 = 0.38999165384422646;
   ASSERT_LT((x2 - x1) * (x2 - x1), c * c);

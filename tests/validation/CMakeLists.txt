@@ -25,3 +25,31 @@ foreach(rho 200 600 800)
 endforeach()
 tsunagi_validation(floating_2d_eq14_rho600 1 --scene ${IN}/floating_body_2d.yaml --out ${OUT}/floating_2d_eq14_600
   --set bodies.0.density=600 --set mps.coupling=velocity -- ${V}/check_floating.py {out} --tolerance 0.03)  # paper: eq. 14 about 3 %
+
+# The post-processing scripts: plot_bodies/probes/diagnostics on two tiny runs (a floating body
+# and a hydrostatic tank, 0.05 s at l0 = 0.02 m), each PNG must be written and non-empty.
+set(S ${PROJECT_SOURCE_DIR}/scripts)
+set(PLOTS ${OUT}/plot_scripts)
+add_test(NAME validation.plot_scripts COMMAND sh -c "set -e
+rm -rf ${PLOTS}
+${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/floating_body_2d.yaml --out ${PLOTS}/floating --set spacing=0.02 --set time.end=0.05
+${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/hydrostatic_2d.yaml --out ${PLOTS}/hydrostatic --set spacing=0.02 --set time.end=0.05
+${PY} ${S}/plot_bodies.py ${PLOTS}/floating ${PLOTS}/hydrostatic -o ${PLOTS}/bodies.png
+${PY} ${S}/plot_probes.py ${PLOTS}/hydrostatic ${PLOTS}/floating -o ${PLOTS}/probes.png
+${PY} ${S}/plot_diagnostics.py ${PLOTS}/floating ${PLOTS}/hydrostatic -o ${PLOTS}/diagnostics.png
+test -s ${PLOTS}/bodies.png && echo 'PASS bodies.png written' || { echo 'FAIL bodies.png missing or empty'; exit 1; }
+test -s ${PLOTS}/probes.png && echo 'PASS probes.png written' || { echo 'FAIL probes.png missing or empty'; exit 1; }
+test -s ${PLOTS}/diagnostics.png && echo 'PASS diagnostics.png written' || { echo 'FAIL diagnostics.png missing or empty'; exit 1; }")
+set_tests_properties(validation.plot_scripts PROPERTIES LABELS validation PROCESSORS 1
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 300)
+
+# scripts/validate on synthetic numbers (no solver runs): tables, plots, fits, markdown.
+add_test(NAME validation.validate_quick_selftest COMMAND ${PY} ${S}/validate --selftest)
+set_tests_properties(validation.validate_quick_selftest PROPERTIES LABELS validation ENVIRONMENT "${TSUNAGI_TEST_ENV}"
+                     TIMEOUT 120)
+
+# Checkpoint/restart (bit-identical continuation), SIGTERM on one rank, restart on another
+# rank count, refused checkpoints: the script runs tsunagi itself.
+add_test(NAME validation.checkpoint_restart COMMAND ${PY} ${V}/check_restart.py ${OUT}/restart)
+set_tests_properties(validation.checkpoint_restart PROPERTIES LABELS "validation;mpi" PROCESSORS 2
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 900)

@@ -54,3 +54,225 @@ def reference_table(path):
 def check(ok, message):
     print(("PASS " if ok else "FAIL ") + message)
     return bool(ok)
+
+
+# ---------------------------------------------------------------------------------------
+# The checkers' computations, shared by tests/validation/check_*.py (which print the report
+# and set the exit code) and scripts/validate (which sweeps resolutions and rank counts).
+# Each returns a dict with "error" (the case's headline error, relative unless stated),
+# "tolerance", and "report": the checker's output in order, a list of (ok, text) where ok is
+# None for an information line and True/False for a PASS/FAIL check.
+
+
+def replay(report):
+    """Print a report as the checkers do; True if every check passed."""
+    ok = True
+    for flag, text in report:
+        if flag is None:
+            print(text)
+        else:
+            ok &= check(flag, text)
+    return ok
+
+
+def passed(report):
+    return all(flag for flag, _ in report if flag is not None)
+
+
+def parse_probes(spec):
+    """'NAME:Z,NAME:Z' -> [(name, z)]."""
+    out = []
+    for item in spec.split(","):
+        name, z = item.split(":")
+        out.append((name, float(z)))
+    return out
+
+
+def hydrostatic(outdir, depth, probes, start=0.3, tolerance=0.03, rho=1000.0, g=9.81, gauge="level"):
+    """Time-averaged probe pressures against rho g (H - z); error = max |relative error|."""
+    if isinstance(probes, str):
+        probes = parse_probes(probes)
+    s = summary(outdir)
+    pr = read_csv(os.path.join(outdir, "probes.csv"))
+    late = pr["time"] >= start
+    report = [(s["status"] == "completed", "run completed")]
+    errors, rows = [], []
+    for name, z in probes:
+        theory = rho * g * (depth - z)
+        sim = float(np.mean(pr[name][late]))
+        err = (sim - theory) / theory
+        errors.append(abs(err))
+        rows.append({"name": name, "z": z, "simulated": sim, "theory": theory, "error": err})
+        report.append((None, f"  {name}: z = {z} m, simulated {sim:.1f} Pa, rho g (H - z) = {theory:.1f} Pa, error {100 * err:+.2f} %"))
+        report.append((abs(err) <= tolerance, f"{name} within {tolerance:.0%} of hydrostatic"))
+    level = None
+    if gauge in pr:
+        level = float(np.nanmean(pr[gauge][late]))
+        report.append((abs(level - depth) < 0.5 * s["spacing_m"], f"water level {level:.4f} m within l0/2 of {depth} m"))
+    d = read_csv(os.path.join(outdir, "diagnostics.csv"))
+    mass = rho * d["fluid_volume"][-1]
+    rms_speed = math.sqrt(2 * float(np.max(d["kinetic_fluid"])) / mass)
+    report.append((rms_speed < 0.10 * math.sqrt(g * depth),
+                   f"fluid near rest: max RMS speed {rms_speed:.4f} m/s = "
+                   f"{100 * rms_speed / math.sqrt(g * depth):.1f} % of sqrt(g H) (limit 10 %)"))
+    report.append((s["particles_removed"] == 0, "no particle lost"))
+    report.append((None, f"max probe error {100 * max(errors):.2f} %"))
+    return {"error": max(errors), "tolerance": tolerance, "probes": rows, "level": level,
+            "rms_speed": rms_speed, "report": report}
+
+
+def dam_break_front(outdir, a=0.146, g=9.81, vertical=2):
+    """Surge front (T, Z) from the particle files: Z = (max x of fluid within 3 l0 of the
+    floor + l0/2) / a, T = t sqrt(2 g / a)."""
+    l0 = summary(outdir)["spacing_m"]
+    T, Z = [], []
+    for t, f in particle_files(outdir):
+        p = load_particles(f)
+        fluid = p["kind"] == 0
+        pos = p["position"][fluid]
+        near_floor = pos[:, vertical] < 3 * l0
+        if not near_floor.any():
+            continue
+        T.append(t * math.sqrt(2 * g / a))
+        Z.append((pos[near_floor, 0].max() + 0.5 * l0) / a)
+    return np.array(T), np.array(Z)
+
+
+def dam_break(outdir, a=0.146, g=9.81, tolerance=0.10, vertical=2, reference=None):
+    """RMS relative front error against Martin & Moyce over 0.8 <= T <= 3.3, with the best
+    time shift 0 <= dT <= 0.3; error = shifted RMS, also "unshifted" and "shift"."""
+    if reference is None:
+        reference = os.path.join(os.path.dirname(os.path.abspath(__file__)), "martin_moyce_1952.csv")
+    ref = reference_table(reference)
+    s = summary(outdir)
+    T, Z = dam_break_front(outdir, a, g, vertical)
+    window = (ref["T"] >= 0.8) & (ref["T"] <= 3.3)
+
+    def rms_error(shift):
+        zs = np.interp(ref["T"][window] - shift, T, Z)
+        rel = (zs - ref["Z"][window]) / ref["Z"][window]
+        return float(np.sqrt(np.mean(rel ** 2))), zs
+
+    unshifted, _ = rms_error(0.0)
+    shifts = np.linspace(0.0, 0.3, 61)
+    best = min(shifts, key=lambda d: rms_error(d)[0])
+    rms, zs = rms_error(best)
+    report = []
+    for tt, zr, z in zip(ref["T"][window], ref["Z"][window], zs):
+        report.append((None, f"  T = {tt:4.2f}  Z_ref = {zr:4.2f}  Z_sim(T - {best:.3f}) = {z:5.3f}"))
+    report.append((None, f"RMS relative error {unshifted:.4f} without shift; {rms:.4f} with the best shift dT = {best:.3f} "
+                         f"(tolerance {tolerance}) over 0.8 <= T <= 3.3"))
+    report.append((rms <= tolerance, f"dam break surge front within {tolerance:.0%} RMS of Martin & Moyce"))
+    report.append((s["status"] == "completed", "run completed"))
+    return {"error": rms, "tolerance": tolerance, "unshifted": unshifted, "shift": float(best),
+            "T": T, "Z": Z, "report": report}
+
+
+def _row_at(t, column, time):
+    i = int(np.argmin(abs(t - time)))
+    assert abs(t[i] - time) < 1e-9, f"no row at t = {time}"
+    return column[i]
+
+
+RIGID_TRANSLATION_TOLERANCE = 1e-6  # relative
+RIGID_ROTATION_TOLERANCE = 1e-6     # rad
+
+
+def rigid_translation(outdir):
+    """Paper case 1: displacement and speed at t = 2 and 5 s; error = max relative error."""
+    b = read_csv(os.path.join(outdir, "bodies.csv"))
+    t = b["time"]
+    report = [(summary(outdir)["status"] == "completed", "run completed")]
+    at = lambda name, time: _row_at(t, b[name], time)
+    x0, y0, z0 = b["x"][0], b["y"][0], b["z"][0]
+    worst = 0.0
+    for time, dx, v in ((2.0, 2.0, 2.0), (5.0, 8.0, 2.0)):
+        ex = (at("x", time) - x0 - dx) / dx
+        ev = (at("vx", time) - v) / v
+        worst = max(worst, abs(ex), abs(ev))
+        report.append((None, f"  t = {time}: x - x0 = {at('x', time) - x0:.12f} m (theory {dx}), vx = {at('vx', time):.12f} m/s"))
+        report.append((abs(ex) < RIGID_TRANSLATION_TOLERANCE and abs(ev) < RIGID_TRANSLATION_TOLERANCE,
+                       f"t = {time} s: displacement and speed within 1e-6 relative"))
+    drift = max(np.max(abs(b["y"] - y0)), np.max(abs(b["z"] - z0)), np.max(abs(b["vy"])), np.max(abs(b["vz"])))
+    report.append((drift < 1e-12, f"no motion in y and z (max {drift:.1e})"))
+    return {"error": float(worst), "tolerance": RIGID_TRANSLATION_TOLERANCE, "drift": float(drift), "report": report}
+
+
+def rigid_rotation(outdir):
+    """Paper case 2: angle from the quaternion against theory at every output; error = max
+    angle error [rad] ("relative": divided by the angle turned at the end)."""
+    b = read_csv(os.path.join(outdir, "bodies.csv"))
+    t = b["time"]
+    report = [(summary(outdir)["status"] == "completed", "run completed")]
+    at = lambda name, time: _row_at(t, b[name], time)
+    alpha, t1 = math.pi, 2.0
+    theory = np.where(t <= t1, 0.5 * alpha * t ** 2, 0.5 * alpha * t1 ** 2 + alpha * t1 * (t - t1))
+    angle = 2 * np.arctan2(b["qz"], b["qw"])
+    diff = np.angle(np.exp(1j * (angle - theory)))
+    report.append((None, f"  max angle error {np.max(abs(diff)):.2e} rad; omega_z at 5 s = {at('wz', 5.0):.12f} rad/s"))
+    report.append((np.max(abs(diff)) < RIGID_ROTATION_TOLERANCE, "rotation angle within 1e-6 rad of theory at every output"))
+    report.append((abs(at("wz", 5.0) - 2 * math.pi) < 1e-9, "free rotation at 2 pi rad/s"))
+    files = particle_files(outdir)
+    p0 = load_particles(files[0][1], ("position", "id"))
+    centre0 = np.array([b["x"][0], b["y"][0], b["z"][0]])
+    arm0 = p0["position"] - centre0
+    k = int(np.argmin(np.linalg.norm(arm0 - np.array([0.05, 0, 0]), axis=1)))
+    pid = p0["id"][k]
+    report.append((np.linalg.norm(arm0[k] - [0.05, 0, 0]) < 1e-12, "a particle sits at (0.05, 0, 0) from the centre"))
+    worst, xs = 0.0, []
+    for time, f in files:
+        p = load_particles(f, ("position", "id"))
+        x = p["position"][p["id"] == pid][0]
+        i = int(np.argmin(abs(t - time)))
+        r = np.linalg.norm(x - [b["x"][i], b["y"][i], b["z"][i]])
+        worst = max(worst, abs(r - 0.05))
+        xs.append(x[0] - b["x"][i])
+    report.append((None, f"  radius error max {worst:.2e} m; x - x_c in [{min(xs):.4f}, {max(xs):.4f}] m"))
+    report.append((worst < 1e-9, "particle keeps its radius to 1e-9 m (the body does not deform)"))
+    report.append((min(xs) > -0.05 - 1e-9 and max(xs) < 0.05 + 1e-9, "x of the particle stays within +-0.05 m"))
+    max_diff = float(np.max(abs(diff)))
+    return {"error": max_diff, "tolerance": RIGID_ROTATION_TOLERANCE, "relative": max_diff / float(theory[-1]),
+            "radius_error": float(worst), "report": report}
+
+
+def floating(outdir, tolerance=0.02, settle_from=1.5, fluid_density=1000.0):
+    """Settled centre height against Archimedes with the water-level rise (reference from the
+    particles at t = 0); error = |simulated - theory| / theory ("signed_error" keeps the sign)."""
+    s = summary(outdir)
+    l0, dim = s["spacing_m"], s["dimension"]
+    t0, f0 = particle_files(outdir)[0]
+    p = load_particles(f0, ("position", "kind", "body"))
+    pos, kind = p["position"], p["kind"]
+    fluid, body = pos[kind == 0], pos[kind == 3]
+    axes = [0, 2] if dim == 2 else [0, 1, 2]
+    horiz = axes[:-1]
+    vol = l0 ** dim
+    V_w = len(fluid) * vol
+    lo = {k: body[:, k].min() - 0.5 * l0 for k in axes}
+    hi = {k: body[:, k].max() + 0.5 * l0 for k in axes}
+    H_b = hi[2] - lo[2]
+    # Plan areas from the particle lattice: body footprint and the wet region (fluid and body
+    # columns at the water surface level).
+    A_b = np.prod([hi[k] - lo[k] for k in horiz])
+    wet = np.vstack([fluid, body])
+    A_t = np.prod([wet[:, k].max() - wet[:, k].min() + l0 for k in horiz])
+    b = read_csv(os.path.join(outdir, "bodies.csv"))
+    rho_b = next(iter(s["bodies"].values()))["density"]
+    d = rho_b / fluid_density * H_b
+    h = (V_w + A_b * d) / A_t
+    theory = h - d + 0.5 * H_b
+    t = b["time"]
+    z = b["z"]
+    settled = z[t >= settle_from]
+    sim = float(np.mean(settled))
+    err = (sim - theory) / theory
+    report = [
+        (None, f"rho_b = {rho_b:.0f} kg/m^3, l0 = {l0} m, H_b = {H_b:.4f} m, water {V_w:.6g} m^{dim}, "
+               f"tank plan {A_t:.5g}, body plan {A_b:.5g}"),
+        (None, f"theory centre {theory:.5f} m (water level {h:.5f} m, draft {d:.5f} m); simulated {sim:.5f} m "
+               f"(mean over t >= {settle_from} s, std {np.std(settled):.2e}); error {100 * err:+.3f} %"),
+        (abs(err) <= tolerance, f"settled height within {tolerance:.1%} of Archimedes"),
+        (s["status"] == "completed", "run completed"),
+    ]
+    return {"error": abs(err), "signed_error": err, "tolerance": tolerance, "theory": theory, "simulated": sim,
+            "density": rho_b, "report": report}
