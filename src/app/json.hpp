@@ -12,7 +12,7 @@ class JsonWriter {
   JsonWriter& begin() { out_ << "{"; first_ = true; depth_ = 1; return *this; }
   JsonWriter& end() { out_ << "\n}\n"; return *this; }
   JsonWriter& open(const std::string& key) { sep(); quote(key); out_ << ": {"; first_ = true; ++depth_; return *this; }
-  JsonWriter& close() { --depth_; out_ << "\n" << indent() << "}"; first_ = false; return *this; }
+  JsonWriter& close() { --depth_; out_ << "\n" << std::string(2 * static_cast<std::size_t>(depth_), ' ') << "}"; first_ = false; return *this; }
   JsonWriter& field(const std::string& key, double v) { sep(); quote(key); out_ << ": " << number(v); return *this; }
   JsonWriter& field(const std::string& key, long long v) { sep(); quote(key); out_ << ": " << v; return *this; }
   JsonWriter& field(const std::string& key, long v) { return field(key, static_cast<long long>(v)); }
@@ -30,7 +30,6 @@ class JsonWriter {
   }
 
  private:
-  std::string indent() const { return std::string(2 * static_cast<std::size_t>(depth_ > 0 ? depth_ - 1 : 0), ' '); }
   void sep() { out_ << (first_ ? "\n" : ",\n") << std::string(2 * static_cast<std::size_t>(depth_), ' '); first_ = false; }
   void quote(const std::string& s) {
     out_ << '"';
