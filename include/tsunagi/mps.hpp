@@ -69,11 +69,12 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
 /// Pressure correction of owned fluid particles: u += -(dt/rho) grad P, x += dt * that.
 void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt);
 
-/// Collision model: owned fluid particles closer than `distance` to another particle and
-/// approaching it exchange momentum with restitution e (walls and bodies as infinite mass).
-/// Returns the number of collisions. Velocities of owned particles change; positions move
-/// by the velocity change times dt.
-std::size_t collide(Particles& p, const NeighbourList& nl, double distance, double restitution, double dt);
+/// Collision model: owned fluid particles closer than `distance` to another fluid particle,
+/// or than `wallDistance` to a wall, dummy or body particle, and approaching it exchange
+/// momentum with restitution e (walls and bodies as infinite mass). Returns the number of
+/// collisions. Velocities of owned particles change; positions move by the change times dt.
+std::size_t collide(Particles& p, const NeighbourList& nl, double distance, double wallDistance,
+                    double restitution, double dt);
 
 }  // namespace tsunagi
 
@@ -97,8 +98,11 @@ Vec3 velocityChangeForce(const Particles& p, const NeighbourList& nl, const MpsC
 struct ProbeSums { double weightedPressure = 0, weight = 0; };
 ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec3& x);
 
-/// Wave gauge: highest owned fluid particle within l0/2 (x) and re (y, 3D) of the gauge
-/// line that is not spray (n > n0/2). Returns -inf when there is none.
-double gaugeTopSurface(const Particles& p, const MpsConstants& c, const Vec3& line);
+/// Wave gauge: the water column at a vertical line from the fluid volume around it,
+///   depth = sum_i V tent(x_i - x_g) tent(y_i - y_g) (3D),  tent(s) = max(0, 1 - |s|/w) / w,
+/// with V = l0^d and w = 2 l0: a smooth, sub-particle measure of the local water depth (a
+/// particle crossing the line changes it gradually). Sums over owned fluid particles; the
+/// caller reduces over ranks.
+double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line);
 
 }  // namespace tsunagi

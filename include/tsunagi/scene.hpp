@@ -22,7 +22,9 @@ struct TimeSpec {
   double end = 0;              // s
   double dtMax = 1e-3;         // s, the largest step the solver may take
   double courant = 0.2;        // u dt / l0 limit
-  double outputInterval = 0.05;  // s between particle files and bodies.csv rows
+  double accelerationNumber = 0.1;  // dt <= this * sqrt(l0 / g)
+  double outputInterval = 0.05;  // s between particle files and diagnostics rows
+  double bodiesInterval = 0;     // s between bodies.csv rows (0: the output interval)
   double probeInterval = 1e-3;   // s between probes.csv rows
   double progressInterval = 2.0; // s of wall time between progress lines
 };
@@ -43,7 +45,9 @@ struct MpsSpec {
   Coupling coupling = Coupling::Pressure;
   double cn = 1.0;                 // PND coefficient of eq. 15 (docs/numerics.md)
   bool collision = true;           // particle collision model for too-close pairs
-  double collisionDistance = 0.5;  // pairs closer than this * l0 are pushed apart
+  double collisionDistance = 0.5;  // fluid pairs closer than this * l0 are pushed apart
+  double wallCollisionDistance = 0.75;  // fluid-wall/body pairs: a particle between two wall
+                                        // particles (0.5 l0 from each) must still collide
   double collisionRestitution = 0.2;
   double skin = 0.3;               // neighbour-list skin / l0
   double repartitionImbalance = 1.25;  // repartition when max/mean owned exceeds this
@@ -111,7 +115,8 @@ struct ProbeSpec {
   ProbeType type = ProbeType::Pressure;
   Vec3 position;      // pressure: the point; gauge: x (and y) of the vertical line
   double window = 0;  // s, moving-average window of a pressure probe (0: instantaneous)
-  double stillLevel = 0;  // m, gauges report z_surface - stillLevel
+  double bed = 0;         // m, gauges: z of the bed under the gauge
+  double stillLevel = 0;  // m, gauges report bed + water depth - stillLevel
 };
 
 struct OutputSpec {

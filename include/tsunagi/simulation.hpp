@@ -139,7 +139,8 @@ class Simulation {
 
   StepDiagnostics diag_;
   struct Peak { double max = 0; double atTime = 0; };
-  Peak peakCompressibility_, peakDivergence_, peakCourant_;
+  Peak peakCompressibility_, peakDivergence_, peakCourant_, peakCompressibilityMean_, peakKinetic_, peakEnergy_,
+      peakVolumeError_;
   double minMinDistance_ = 1e300;
   double energyInitial_ = 0;
   bool warnedCompressibility_ = false;
@@ -148,7 +149,7 @@ class Simulation {
   std::unique_ptr<XdmfSeries> xdmf_;
   long outputIndex_ = 0;
   double lastOutputTime_ = -1;
-  double nextOutput_ = 0, nextProbe_ = 0;
+  double nextOutput_ = 0, nextProbe_ = 0, nextBodies_ = 0, lastBodiesTime_ = -1;
   std::ofstream bodiesCsv_, probesCsv_, diagnosticsCsv_;
   double wallStart_ = 0, lastProgress_ = 0, wallAtRestart_ = 0;
   long stepsAtStart_ = 0;

@@ -203,6 +203,10 @@ double Simulation::chooseTimeStep() const {
   double dt = scene_.time.dtMax;
   if (g > 0) dt = std::min(dt, (-umax + std::sqrt(umax * umax + 4 * g * C * l0)) / (2 * g));
   else if (umax > 0) dt = std::min(dt, C * l0 / umax);
+  // Acceleration limit: the pressure kick of a step scales with g dt; above about
+  // 0.1 sqrt(l0 / g) the semi-implicit step overshoots even when the fluid is at rest
+  // (docs/stability.md: still water at dt = 14 ms gained 150 % energy in one step).
+  if (g > 0 && hasFluid_) dt = std::min(dt, scene_.time.accelerationNumber * std::sqrt(l0 / g));
   if (hasFluid_ && scene_.fluid.viscosity > 0) dt = std::min(dt, 0.2 * l0 * l0 / scene_.fluid.viscosity);
   // Land exactly on the end time and on schedule boundaries of prescribed bodies.
   std::vector<double> marks{scene_.time.end};
@@ -341,7 +345,8 @@ void Simulation::correct(double dt) {
   StageScope s(clock_, Stage::Correct);
   correctFluid(p_, domain_->neighbours(), c_, scene_.fluid.density, dt);
   if (scene_.mps.collision)
-    collide(p_, domain_->neighbours(), scene_.mps.collisionDistance * scene_.spacing, scene_.mps.collisionRestitution, dt);
+    collide(p_, domain_->neighbours(), scene_.mps.collisionDistance * scene_.spacing,
+            scene_.mps.wallCollisionDistance * scene_.spacing, scene_.mps.collisionRestitution, dt);
 }
 
 void Simulation::integrateBodies(double dt) {
@@ -382,7 +387,7 @@ void Simulation::integrateBodies(double dt) {
 void Simulation::sampleProbes(double dt) {
   StageScope s(clock_, Stage::Probes);
   const std::size_t n = scene_.probes.size();
-  std::vector<double> sums(2 * n, 0.0), tops(n, -INFINITY);
+  std::vector<double> sums(2 * n, 0.0), depths(n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const ProbeSpec& pr = scene_.probes[k];
     if (pr.type == ProbeType::Pressure) {
@@ -390,16 +395,16 @@ void Simulation::sampleProbes(double dt) {
       sums[2 * k] = ps.weightedPressure;
       sums[2 * k + 1] = ps.weight;
     } else {
-      tops[k] = gaugeTopSurface(p_, c_, pr.position);
+      depths[k] = gaugeColumnDepth(p_, c_, pr.position);
     }
   }
   TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm_));
-  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, tops.data(), static_cast<int>(tops.size()), MPI_DOUBLE, MPI_MAX, comm_));
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, depths.data(), static_cast<int>(depths.size()), MPI_DOUBLE, MPI_SUM, comm_));
   for (std::size_t k = 0; k < n; ++k) {
     const ProbeSpec& pr = scene_.probes[k];
     double value;
     if (pr.type == ProbeType::Pressure) value = sums[2 * k + 1] > 0 ? sums[2 * k] / sums[2 * k + 1] : 0.0;
-    else value = std::isfinite(tops[k]) ? tops[k] + 0.5 * scene_.spacing - pr.stillLevel : NAN;
+    else value = pr.bed + depths[k] - pr.stillLevel;
     auto& win = probeWindows_[k];
     win.push_back({t_, value, dt});
     if (pr.window <= 0) {

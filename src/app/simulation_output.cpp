@@ -116,6 +116,10 @@ void Simulation::computeDiagnostics() {
     peak(peakCompressibility_, diag_.compressibilityMax);
     peak(peakDivergence_, diag_.divergenceRms);
     peak(peakCourant_, diag_.maxCourant);
+    peak(peakCompressibilityMean_, diag_.compressibilityMean);
+    peak(peakKinetic_, diag_.kineticFluid);
+    peak(peakEnergy_, diag_.kineticFluid + diag_.potentialFluid + diag_.kineticBodies + diag_.potentialBodies);
+    if (diag_.initialFluidVolume > 0) peak(peakVolumeError_, std::fabs(diag_.fluidVolume / diag_.initialFluidVolume - 1.0));
     minMinDistance_ = std::min(minMinDistance_, diag_.minDistance);
   }
   if (!warnedCompressibility_ && diag_.compressibilityMean > scene_.output.compressibilityWarning && step_ > 0) {
@@ -131,6 +135,7 @@ void Simulation::writeParticles() {
   const std::size_t n = p_.numOwned;
   std::vector<std::uint8_t> kind(n);
   for (std::size_t i = 0; i < n; ++i) kind[i] = static_cast<std::uint8_t>(p_.kind[i]);
+  const std::vector<std::int32_t> rankField(n, rank_);  // which rank owns it: the decomposition
   std::vector<FieldView> fields = {
       {"position", FieldView::Type::Float64, 3, p_.position.data()},
       {"id", FieldView::Type::Int64, 1, p_.id.data()},
@@ -140,6 +145,7 @@ void Simulation::writeParticles() {
       {"pressure", FieldView::Type::Float64, 1, p_.pressure.data()},
       {"number_density", FieldView::Type::Float64, 1, p_.numberDensity.data()},
       {"free_surface", FieldView::Type::UInt8, 1, p_.surface.data()},
+      {"rank", FieldView::Type::Int32, 1, rankField.data()},
   };
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06ld.h5", outputIndex_);
@@ -207,6 +213,11 @@ void Simulation::writeOutputs(bool force) {
     writeProbesRow();
     while (nextProbe_ <= t_ + 1e-9) nextProbe_ += scene_.time.probeInterval;
   }
+  if (!bodies_.empty() && (force || t_ >= nextBodies_ - 1e-9) && t_ != lastBodiesTime_) {
+    writeBodiesRows();
+    lastBodiesTime_ = t_;
+    while (nextBodies_ <= t_ + 1e-9) nextBodies_ += scene_.time.bodiesInterval;
+  }
   if (scene_.output.diagnosticsEveryStep && !(force || t_ >= nextOutput_ - 1e-9)) {
     computeDiagnostics();
     writeDiagnosticsRow();
@@ -216,7 +227,6 @@ void Simulation::writeOutputs(bool force) {
   lastOutputTime_ = t_;
   computeDiagnostics();
   if (scene_.output.particles) writeParticles();
-  writeBodiesRows();
   writeDiagnosticsRow();
   while (nextOutput_ <= t_ + 1e-9) nextOutput_ += scene_.time.outputInterval;
 }
@@ -237,6 +247,9 @@ void Simulation::printProgress(bool force) {
     << lastDt_ << " s  wall " << hms(wall) << "  ETA " << hms(eta) << "  " << std::setprecision(2) << rate
     << " particle-steps/s";
   if (hasFluid_) o << "  PPE " << lastPpe_.iterations << " it";
+  if (size_ > 1)
+    o << "  imbalance " << std::fixed << std::setprecision(2) << domain_->stats().imbalance << " ghosts "
+      << std::setprecision(0) << 100 * domain_->stats().ghostFraction << " %";
   std::cout << o.str() << '\n' << std::flush;
 }
 
@@ -294,7 +307,10 @@ void Simulation::writeSummary(const std::string& status, const std::string& reas
   j.field("kinetic_bodies_final_J", d.kineticBodies).field("potential_bodies_final_J", d.potentialBodies);
   j.field("wave_maker_work_J", d.waveMakerWork).field("prescribed_work_J", d.prescribedWork);
   j.field("min_distance_over_l0", std::isfinite(minMinDistance_) && minMinDistance_ < 1e299 ? minMinDistance_ : d.minDistance);
-  j.field("max_courant", peakCourant_.max);
+  j.field("max_courant", peakCourant_.max).field("max_courant_final", d.maxCourant);
+  j.field("compressibility_mean_max", peakCompressibilityMean_.max);
+  j.field("kinetic_fluid_max_J", peakKinetic_.max).field("energy_total_max_J", std::max(peakEnergy_.max, energyInitial_));
+  j.field("fluid_volume_error_max", peakVolumeError_.max);
   j.field("wall_seconds_per_simulated_second", wall / simulated);
   j.close();
   j.open("decomposition");

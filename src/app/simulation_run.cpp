@@ -132,7 +132,12 @@ int Simulation::run() {
          "particles_removed,imbalance,ghost_fraction");
     std::cout << "tsunagi " << (restarting ? "restarting" : "running") << " " << scene_.file << " on " << size_
               << " rank" << (size_ > 1 ? "s" : "") << ": " << initialTotal_ << " particles, t = " << t_ << " -> "
-              << scene_.time.end << " s, output in " << outDir_ << "/\n" << std::flush;
+              << scene_.time.end << " s, output in " << outDir_ << "/\n";
+    if (size_ > 1)
+      std::cout << "decomposition: " << domain_->decomposition().numBlocks() << " voxel blocks over " << size_
+                << " ranks, imbalance (max/mean owned) " << std::setprecision(3) << domain_->stats().imbalance
+                << ", ghosts " << std::setprecision(3) << 100 * domain_->stats().ghostFraction << " % of owned\n";
+    std::cout << std::flush;
   }
   stepsAtStart_ = step_;
   tAtStart_ = t_;
@@ -140,6 +145,10 @@ int Simulation::run() {
   int code = kExitSuccess;
   try {
     if (!restarting) {
+      if (hasFluid_) {  // the t = 0 output shows the initial number density and surface
+        numberDensity(p_, domain_->neighbours(), c_, neighbourCount_);
+        markFreeSurface(p_, neighbourCount_, c_, scene_.mps.surfaceThreshold);
+      }
       computeDiagnostics();
       energyInitial_ = diag_.kineticFluid + diag_.potentialFluid + diag_.kineticBodies + diag_.potentialBodies;
       if (!scene_.probes.empty()) sampleProbes(0.0);
@@ -228,7 +237,7 @@ void Simulation::writeCheckpoint() {
       {"offset", FieldView::Type::Float64, 3, p_.offset.data()},
   };
   FileAttributes attrs;
-  attrs.reals = {{"time", t_}, {"last_dt", lastDt_}, {"next_output", nextOutput_}, {"next_probe", nextProbe_},
+  attrs.reals = {{"time", t_}, {"last_dt", lastDt_}, {"next_output", nextOutput_}, {"next_probe", nextProbe_}, {"next_bodies", nextBodies_},
                  {"wall_time_s", MPI_Wtime() - wallStart_ + wallAtRestart_}, {"ppe_iterations_sum", ppeIterationsSum_},
                  {"energy_initial", energyInitial_}, {"wave_maker_work", diag_.waveMakerWork},
                  {"prescribed_work", diag_.prescribedWork}};
@@ -385,6 +394,8 @@ void Simulation::restoreCheckpoint(const std::string& file) {
   lastDt_ = real("last_dt");
   nextOutput_ = real("next_output");
   nextProbe_ = real("next_probe");
+  nextBodies_ = real("next_bodies");
+  lastBodiesTime_ = t_;
   wallAtRestart_ = real("wall_time_s");
   ppeIterationsSum_ = real("ppe_iterations_sum");
   energyInitial_ = real("energy_initial");
@@ -414,7 +425,8 @@ void Simulation::restoreCheckpoint(const std::string& file) {
         {"position", FieldView::Type::Float64, 3, nullptr}, {"id", FieldView::Type::Int64, 1, nullptr},
         {"kind", FieldView::Type::UInt8, 1, nullptr}, {"body", FieldView::Type::Int32, 1, nullptr},
         {"velocity", FieldView::Type::Float64, 3, nullptr}, {"pressure", FieldView::Type::Float64, 1, nullptr},
-        {"number_density", FieldView::Type::Float64, 1, nullptr}, {"free_surface", FieldView::Type::UInt8, 1, nullptr}};
+        {"number_density", FieldView::Type::Float64, 1, nullptr}, {"free_surface", FieldView::Type::UInt8, 1, nullptr},
+        {"rank", FieldView::Type::Int32, 1, nullptr}};
     xdmf_->add(time, name, particleCount(comm_, path), fields);
   }
   if (rank_ == 0) std::cout << "restored " << file << ": step " << step_ << ", t = " << t_ << " s\n" << std::flush;

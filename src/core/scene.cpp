@@ -103,8 +103,11 @@ SceneSpec parseScene(const Config& c) {
     s.time.dtMax = positive(t, "dt_max", t.get<double>("dt_max", s.time.dtMax));
     s.time.courant = positive(t, "courant", t.get<double>("courant", s.time.courant));
     if (s.time.courant > 1.0) t.fail("courant", "must not exceed 1");
+    s.time.accelerationNumber = positive(t, "acceleration_number", t.get<double>("acceleration_number", s.time.accelerationNumber));
+    if (s.time.accelerationNumber > 1.0) t.fail("acceleration_number", "must not exceed 1");
     s.time.outputInterval = positive(t, "output_interval", t.get<double>("output_interval", s.time.end / 20));
     s.time.probeInterval = positive(t, "probe_interval", t.get<double>("probe_interval", s.time.probeInterval));
+    s.time.bodiesInterval = positive(t, "bodies_interval", t.get<double>("bodies_interval", s.time.outputInterval));
     s.time.progressInterval = positive(t, "progress_interval", t.get<double>("progress_interval", s.time.progressInterval));
   }
   if (c.has("fluid")) {
@@ -134,6 +137,8 @@ SceneSpec parseScene(const Config& c) {
     p.collision = m.get<bool>("collision", p.collision);
     p.collisionDistance = positive(m, "collision_distance", m.get<double>("collision_distance", p.collisionDistance));
     if (p.collisionDistance >= 1.0) m.fail("collision_distance", "must be below 1 (a fraction of l0)");
+    p.wallCollisionDistance = positive(m, "wall_collision_distance", m.get<double>("wall_collision_distance", p.wallCollisionDistance));
+    if (p.wallCollisionDistance >= 1.0) m.fail("wall_collision_distance", "must be below 1 (a fraction of l0)");
     p.collisionRestitution = nonNegative(m, "collision_restitution", m.get<double>("collision_restitution", p.collisionRestitution));
     if (p.collisionRestitution > 1.0) m.fail("collision_restitution", "must lie in [0, 1]");
     p.skin = nonNegative(m, "skin", m.get<double>("skin", p.skin));
@@ -160,7 +165,9 @@ SceneSpec parseScene(const Config& c) {
       const double len = s.domain.box.hi[k] - s.domain.box.lo[k];
       const double n = len / s.spacing;
       if (std::fabs(n - std::round(n)) > 1e-6) d.fail("periodic", "a periodic length must be a whole number of particle spacings");
-      if (n < 2 * s.mps.reRatio * (1 + s.mps.skin)) d.fail("periodic", "a periodic length must exceed two influence radii");
+      // One image on each side is all the halo makes: the period must hold the whole stencil.
+      if (n < s.mps.reRatio + s.mps.skin) d.fail("periodic", "a periodic length must be at least re + skin (" +
+                                                 std::to_string((s.mps.reRatio + s.mps.skin) * s.spacing) + " m)");
     }
   }
 
@@ -173,6 +180,22 @@ SceneSpec parseScene(const Config& c) {
     else if (type == "solid") gs.type = GeometryType::SolidBox;
     else g.fail("type", "must be one of fluid, tank, solid; got '" + type + "'");
     gs.box = requireBox(g, dim);
+    if (gs.type != GeometryType::FluidBox) {
+      // Walls are built from lattice cells: a face between two lattice planes would leave a
+      // column of points that is neither wall nor fluid.
+      for (const char* key : {"min", "max"}) {
+        const Vec3 v = std::string(key) == "min" ? gs.box.lo : gs.box.hi;
+        for (int k = 0; k < 3; ++k) {
+          if (dim == 2 && k == 1) continue;
+          if (k == 2 && gs.type == GeometryType::Tank && std::string(key) == "max") continue;  // open top
+          const double cells = v[k] / s.spacing;
+          if (std::fabs(cells - std::round(cells)) > 1e-6)
+            g.fail(key, "a tank or solid face must lie on the lattice: coordinates must be multiples of spacing (" +
+                            std::to_string(s.spacing) + " m); nearest " + std::to_string(std::floor(cells) * s.spacing) +
+                            " or " + std::to_string(std::ceil(cells) * s.spacing));
+        }
+      }
+    }
     s.geometry.push_back(gs);
   }
 
@@ -275,6 +298,7 @@ SceneSpec parseScene(const Config& c) {
       ps.type = ProbeType::WaveGauge;
       ps.position.x = p.require<double>("x");
       ps.position.y = dim == 3 ? p.get<double>("y", 0.0) : 0.0;
+      ps.bed = p.get<double>("bed", 0.0);
       ps.stillLevel = p.get<double>("still_level", 0.0);
     } else {
       p.fail("type", "must be 'pressure' or 'wave_gauge'; got '" + type + "'");

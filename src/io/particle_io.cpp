@@ -16,6 +16,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -29,6 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kCountAttr = "particle_count";  // reserved root attribute: N
+
+
 
 // ---------------------------------------------------------------------------------------
 // HDF5 plumbing
@@ -236,6 +239,16 @@ TypePair typesOf(FieldView::Type t) {
     case FieldView::Type::Float64: return {H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE};
   }
   return {H5I_INVALID_HID, H5I_INVALID_HID};
+}
+
+std::uint64_t typeBytes(FieldView::Type t) {
+  switch (t) {
+    case FieldView::Type::Int64: return 8;
+    case FieldView::Type::Int32: return 4;
+    case FieldView::Type::UInt8: return 1;
+    case FieldView::Type::Float64: return 8;
+  }
+  return 8;
 }
 
 bool validType(FieldView::Type t) {
@@ -619,6 +632,26 @@ void writeParticleFile(MPI_Comm comm, const std::string& path, std::uint64_t nLo
   MPI_Exscan(&nLocal, &offset, 1, MPI_UINT64_T, MPI_SUM, comm);
   if (s.rank() == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
   MPI_Allreduce(&nLocal, &total, 1, MPI_UINT64_T, MPI_SUM, comm);
+
+  // A full disk is caught before HDF5 starts writing: HDF5 1.10.8 cannot close a parallel
+  // file whose writes failed (it crashes in H5Fclose / at MPI_Finalize), so a write that
+  // cannot fit must not begin. The estimate is the data plus a generous allowance for
+  // metadata and the attributes.
+  s.step([&] {
+    if (s.rank() != 0) return;
+    std::uint64_t bytes = 64u << 10;
+    for (const auto& f : fields) bytes += total * static_cast<std::uint64_t>(f.components) * typeBytes(f.type);
+    for (const auto& a : arrays.reals) bytes += a.second.size() * 8;
+    for (const auto& a : arrays.ints) bytes += a.second.size() * 8;
+    for (const auto& a : attrs.strings) bytes += a.second.size();
+    bytes += bytes / 10;
+    const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+    std::error_code ec;
+    const fs::space_info space = fs::space(dir, ec);
+    if (!ec && space.available < bytes)
+      s.fail("not enough space on the file system of " + quote(dir.string()) + ": the file needs about " +
+             std::to_string(bytes / 1024) + " KiB, " + std::to_string(space.available / 1024) + " KiB are free");
+  });
 
   try {
     H5Handle fapl, fcpl, xfer, file;

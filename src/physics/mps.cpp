@@ -160,17 +160,18 @@ void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, 
   }
 }
 
-std::size_t collide(Particles& p, const NeighbourList& nl, double distance, double restitution, double dt) {
+std::size_t collide(Particles& p, const NeighbourList& nl, double distance, double wallDistance,
+                    double restitution, double dt) {
   static thread_local std::vector<Vec3> dv;
   dv.assign(p.numOwned, Vec3{});
-  const double d2 = distance * distance;
+  const double fluid2 = distance * distance, wall2 = wallDistance * wallDistance;
   std::size_t collisions = 0;
   for (std::size_t i = 0; i < p.numOwned; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     for (const std::uint32_t j : nl.of(i)) {
       const Vec3 rij = p.position[j] - p.position[i];
       const double r2 = norm2(rij);
-      if (r2 >= d2 || r2 <= 0) continue;
+      if (r2 >= (p.kind[j] == Kind::Fluid ? fluid2 : wall2) || r2 <= 0) continue;
       const double approach = dot(p.velocity[j] - p.velocity[i], rij);  // < 0: approaching
       if (approach >= 0) continue;
       // Equal masses share the impulse; walls and bodies act as infinite masses.
@@ -226,17 +227,23 @@ ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec
   return s;
 }
 
-double gaugeTopSurface(const Particles& p, const MpsConstants& c, const Vec3& line) {
-  double top = -INFINITY;
+double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line) {
+  const double w = 2.0 * c.l0;
+  const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
+  double depth = 0;
   for (std::size_t i = 0; i < p.numOwned; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
-    const Vec3& x = p.position[i];
-    if (std::fabs(x.x - line.x) > 0.5 * c.l0) continue;
-    if (c.dim == 3 && std::fabs(x.y - line.y) > c.re) continue;
-    if (p.numberDensity[i] < 0.5 * c.n0) continue;
-    top = std::max(top, x.z);
+    const double ax = 1.0 - std::fabs(p.position[i].x - line.x) / w;
+    if (ax <= 0) continue;
+    double weightXY = ax / w;
+    if (c.dim == 3) {
+      const double ay = 1.0 - std::fabs(p.position[i].y - line.y) / w;
+      if (ay <= 0) continue;
+      weightXY *= ay / w;
+    }
+    depth += volume * weightXY;
   }
-  return top;
+  return depth;
 }
 
 }  // namespace tsunagi

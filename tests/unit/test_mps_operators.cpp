@@ -463,7 +463,7 @@ TEST(Collide, ApproachingFluidPairSeparatesAndConservesMomentum) {
   nl.build(p, 2.1 * l0, 3);
   const double relBefore = dot(vj - vi, axis);
   ASSERT_LT(relBefore, 0);
-  EXPECT_EQ(collide(p, nl, 0.5 * l0, e, dt), 2u);  // counted from both sides
+  EXPECT_EQ(collide(p, nl, 0.5 * l0, 0.5 * l0, e, dt), 2u);  // counted from both sides
   const Vec3 wi = p.velocity[0], wj = p.velocity[1];
   const double relAfter = dot(wj - wi, axis);
   EXPECT_GE(relAfter, 0.0);
@@ -487,7 +487,7 @@ TEST(Collide, RecedingOrDistantPairsUntouched) {
   const Particles before = p;
   NeighbourList nl;
   nl.build(p, 2.1 * l0, 3);
-  EXPECT_EQ(collide(p, nl, 0.5 * l0, 0.2, 1e-3), 0u);
+  EXPECT_EQ(collide(p, nl, 0.5 * l0, 0.5 * l0, 0.2, 1e-3), 0u);
   for (int i = 0; i < 2; ++i) {
     EXPECT_EQ(p.velocity[i].x, before.velocity[i].x);
     EXPECT_EQ(p.velocity[i].y, before.velocity[i].y);
@@ -496,7 +496,7 @@ TEST(Collide, RecedingOrDistantPairsUntouched) {
   // Approaching but farther than the collision distance.
   Particles q = pair(Kind::Fluid, Vec3{0.6 * l0, 0, 0}, Vec3{1, 0, 0}, Vec3{-1, 0, 0});
   nl.build(q, 2.1 * l0, 3);
-  EXPECT_EQ(collide(q, nl, 0.5 * l0, 0.2, 1e-3), 0u);
+  EXPECT_EQ(collide(q, nl, 0.5 * l0, 0.5 * l0, 0.2, 1e-3), 0u);
   EXPECT_EQ(q.velocity[0].x, 1.0);
   EXPECT_EQ(q.velocity[1].x, -1.0);
 }
@@ -506,7 +506,7 @@ TEST(Collide, WallActsAsInfiniteMass) {
   Particles p = pair(Kind::Wall, Vec3{0.4 * l0, 0, 0}, Vec3{1, 0, 0.7}, Vec3{0, 0, 0});
   NeighbourList nl;
   nl.build(p, 2.1 * l0, 3);
-  EXPECT_EQ(collide(p, nl, 0.5 * l0, e, 1e-3), 1u);
+  EXPECT_EQ(collide(p, nl, 0.5 * l0, 0.5 * l0, e, 1e-3), 1u);
   EXPECT_NEAR(p.velocity[0].x, -e * 1.0, 1e-12);
   EXPECT_NEAR(p.velocity[0].z, 0.7, 1e-15);
   EXPECT_EQ(p.velocity[1].x, 0.0);  // the wall does not move

@@ -26,13 +26,14 @@ endforeach()
 tsunagi_validation(floating_2d_eq14_rho600 1 --scene ${IN}/floating_body_2d.yaml --out ${OUT}/floating_2d_eq14_600
   --set bodies.0.density=600 --set mps.coupling=velocity -- ${V}/check_floating.py {out} --tolerance 0.03)  # paper: eq. 14 about 3 %
 
-# The post-processing scripts: plot_bodies/probes/diagnostics on two tiny runs (a floating body
-# and a hydrostatic tank, 0.05 s at l0 = 0.02 m), each PNG must be written and non-empty.
+# The post-processing scripts: plot_bodies/probes/diagnostics on two tiny runs of 0.05 s (a
+# floating body at the scene's l0, whose 0.41 m tank fits only l0 = 0.01 m / n, and a hydrostatic
+# tank at l0 = 0.02 m); each PNG must be written and non-empty.
 set(S ${PROJECT_SOURCE_DIR}/scripts)
 set(PLOTS ${OUT}/plot_scripts)
 add_test(NAME validation.plot_scripts COMMAND sh -c "set -e
 rm -rf ${PLOTS}
-${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/floating_body_2d.yaml --out ${PLOTS}/floating --set spacing=0.02 --set time.end=0.05
+${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/floating_body_2d.yaml --out ${PLOTS}/floating --set time.end=0.05
 ${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/hydrostatic_2d.yaml --out ${PLOTS}/hydrostatic --set spacing=0.02 --set time.end=0.05
 ${PY} ${S}/plot_bodies.py ${PLOTS}/floating ${PLOTS}/hydrostatic -o ${PLOTS}/bodies.png
 ${PY} ${S}/plot_probes.py ${PLOTS}/hydrostatic ${PLOTS}/floating -o ${PLOTS}/probes.png
@@ -53,3 +54,37 @@ set_tests_properties(validation.validate_quick_selftest PROPERTIES LABELS valida
 add_test(NAME validation.checkpoint_restart COMMAND ${PY} ${V}/check_restart.py ${OUT}/restart)
 set_tests_properties(validation.checkpoint_restart PROPERTIES LABELS "validation;mpi" PROCESSORS 2
                      ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 900)
+
+# Foundation: ParaView's own reader opens a real run's particles.xmf (default scene, 2 ranks).
+tsunagi_validation(paraview_default_scene 2 --scene ${IN}/default.yaml --out ${OUT}/paraview_default
+  --set time.end=0.004 --set time.output_interval=0.002 -- ${V}/check_paraview.py {out})
+
+# A body held still in still water feels its buoyancy (eq. 15 with Cn = 1), at l0 = 0.005 m.
+tsunagi_validation(buoyancy_fixed_body_2d 2 --scene ${IN}/buoyancy_2d.yaml --out ${OUT}/buoyancy
+  --set spacing=0.005 --set time.dt_max=5e-4 -- ${V}/check_buoyancy.py {out} --still-level 0.15)
+
+# 3D: hydrostatic tank, dam break in a thin periodic slab, the paper's floating body (coarse).
+tsunagi_validation(hydrostatic_3d 2 --scene ${IN}/hydrostatic_3d.yaml --out ${OUT}/hydrostatic_3d
+  --set time.end=0.6 -- ${V}/check_hydrostatic.py {out} --depth 0.2 --probes p_bottom:0.05,p_mid:0.1)
+tsunagi_validation(dam_break_3d_slab 2 --scene ${IN}/dam_break_3d_slab.yaml --out ${OUT}/dam_break_3d_slab
+  -- ${V}/check_dam_break.py {out})
+# Tolerance 4 % at l0 = 0.02 m (the body is 5 particles high): the zero-pressure level of MPS
+# lies l0/2 below the volume-based still level, a first-order error (validation.buoyancy:
+# 3.5 % at 5 particles of draft, 0.13 % at 10); the paper's 2 % claim is for l0 = 0.01 m,
+# reported in docs/validation.md.
+tsunagi_validation(floating_3d_coarse_eq15_rho600 2 --scene ${IN}/floating_body_3d_coarse.yaml
+  --out ${OUT}/floating_3d_coarse -- ${V}/check_floating.py {out} --tolerance 0.04)
+
+# A full disk during output: clear error, exit 4, earlier outputs intact (mounts a tmpfs).
+add_test(NAME validation.write_failure_full_disk COMMAND ${PY} ${V}/check_write_failure.py ${OUT}/write_failure)
+set_tests_properties(validation.write_failure_full_disk PROPERTIES LABELS "validation;mpi" PROCESSORS 2
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 300)
+
+# The same scene on 1 and 2 ranks: dam break front and kinetic energy before the wall impact
+# (t = 0.2 s, before the impact at 0.25 s: after it the splash is chaotic and round-off grows; the kinetic energies were 1.8 % apart at 0.3 s),
+# floating-body settled height, hydrostatic probe pressures.
+foreach(case dam_break floating hydrostatic)
+  add_test(NAME validation.ranks_1v2_${case} COMMAND ${PY} ${V}/check_ranks_agree.py ${OUT}/ranks ${case})
+  set_tests_properties(validation.ranks_1v2_${case} PROPERTIES LABELS "validation;mpi" PROCESSORS 2
+                       ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 600)
+endforeach()

@@ -1,0 +1,407 @@
+#!/usr/bin/env python3
+"""Write docs/stability.md from the outputs of `ctest -L stability`. Runs nothing.
+
+usage: report.py [RUNS] [-o OUT.md]
+RUNS: the ctest run directory (default build/tests/stability/runs of this repository), with
+NAME/ (the run's outputs), NAME.log (its stdout and stderr) and NAME.check (the checker's
+report) per case. OUT.md: default docs/stability.md. Regenerate with
+
+    ctest --test-dir build -L stability; /usr/bin/python3 tests/stability/report.py
+
+The numbers come from the outputs; the analysis ("why") is this file's text, written for the
+outcome recorded in EXPECTED: when a run's outcome differs, the row says so.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import sys
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+# name -> (recorded outcome, why). {placeholders} are filled from the run's numbers.
+CASES = {
+    "light_body": ("completed",
+        "eq. 15's force does not depend on the body's density (a 50 kg/m^3 body feels the buoyancy "
+        "of water), so the half-submerged body is thrown up hard, falls back and bobs about "
+        "Archimedes' height ({body_light}); its draft, 3 mm, is under l0, which limits how "
+        "exactly it can settle. The energy gain stays inside the bound: the fluid's volume floats "
+        "with its number-density error (mean up to {eps_pct} %)."),
+    "heavy_body": ("completed",
+        "the floor's wall particles are in the PPE and in eq. 15, so the fluid squeezed out under "
+        "the body and the wall particles take the pressure that carries its weight: it comes to "
+        "rest ({body_steel}) and never reaches the floor's particles. The jet squeezed out from "
+        "under it is the fastest fluid ({max_speed} m/s)."),
+    "submerged_bodies": ("completed",
+        "with fluid on every side, eq. 15's sum over the body is a closed surface integral of "
+        "P n: the net force is buoyancy minus weight, so the 500 kg/m^3 body rises ({body_riser}) "
+        "and the 2000 kg/m^3 one sinks ({body_sinker}) and rests on the floor."),
+    "closed_box": ("breakdown",
+        "no particle is on the free surface, so the pressure level is fixed only by the "
+        "pseudo-compressibility term and drifts with the mean number-density error (negative, so "
+        "clamped to 0, in the top fifth at 0.2 s; 34 kPa at 0.55 s); fluid particles accumulate in the row under "
+        "the lid (number density 11 % above n0), the kinetic energy grows exponentially "
+        "(e-folding about 0.1 s) and a particle is finally shot through the lid at its corner. "
+        "Without gravity the box stays exactly at rest (details below)."),
+    "violent_dam_break": ("completed",
+        "the column hits the near wall at about 2.8 m/s, runs up it and falls back as a sheet: "
+        "impact pressures, compression (mean |n - n0|/n0 up to {eps_pct} %) and splashes over "
+        "the wall top. Collisions and the projection keep it bounded; the energy only falls "
+        "(final {e_final} E0)."),
+    "box_drop": ("pending",
+        "the body's 5 m/s enters the Courant limit from the first step, the entry brakes it "
+        "({body_box}) and it bobs back up. The splash throws {removed} particles over the side "
+        "walls and out of the domain (counted, legitimate), but two spray particles go into the "
+        "side walls between two wall particles and slide down inside them: a defect (below)."),
+    "courant_limit": ("breakdown",
+        "at rest the limit (u + g dt) dt = C l0 with C = 1 gives a step in which every particle "
+        "falls exactly one spacing: the bottom fluid layer lands on the floor's wall particles, "
+        "the weight re/r - 1 diverges and the pressure throws particles out in the first step "
+        "(details below). Caught at once by the velocity check."),
+    "dt_beyond_limit": ("completed",
+        "the limiter takes sqrt(C l0 / g) = 14 ms at rest instead of the 0.1 s asked for, then "
+        "follows the falling column; the pressure kick of the first step is not in the limiter "
+        "(it sees the velocity before the step: post-step Courant number {post_courant}), but "
+        "this column stays bounded."),
+    "dt_beyond_limit_still": ("pending",
+        "the same 14 ms step in still water 0.3 m deep: the water falls 0.2 l0 onto the floor in "
+        "one step, the next step's pressure kick moves particles {post_courant} l0, the energy "
+        "jumps to {e_max} E0 and {removed} particles are thrown out of the domain at up to "
+        "{max_speed} m/s, below the blow-up limit: the run 'completes'. A defect (below)."),
+    "spray": ("completed",
+        "an isolated particle has no neighbour: it is on the surface (P = 0) and has no PPE row, "
+        "so it falls ballistically and the matrix never becomes singular; on landing it joins "
+        "the surface."),
+    "body_at_wall": ("completed",
+        "body particles one spacing from wall particles: eq. 15 between them gives the contact "
+        "pressure, the fluid leaves the gap, and the body floats ({body_box}) without "
+        "entering the wall."),
+}
+DIAGNOSTICS = ("diagnostics_hydrostatic_2d", "diagnostics_dam_break_2d")
+
+
+def read_diagnostics(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def scene_stresses(path):
+    try:
+        header = []
+        for line in open(path):
+            if not line.startswith("#"):
+                break
+            header.append(line[1:].strip())
+    except OSError:
+        return ""
+    text = " ".join(header)
+    m = re.search(r"Stresses: (.*?\.)(?=\s+(?:[A-Z]|[23]D\b)|\s*$)", text)
+    return m.group(1) if m else ""
+
+
+def parse_check(path):
+    if not os.path.exists(path):
+        return None
+    lines = open(path, errors="replace").read().splitlines()
+    out = {"pass": 0, "fail": [], "pending": [], "pending_case": False, "lines": lines}
+    for line in lines:
+        if line.startswith("PASS"):
+            out["pass"] += 1
+        elif line.startswith("FAIL"):
+            out["fail"].append(line[5:])
+        elif line.startswith("PENDING case"):
+            out["pending_case"] = True
+        elif line.startswith("PENDING"):
+            out["pending"].append(line)
+    return out
+
+
+def numbers(runs, name):
+    d = os.path.join(runs, name)
+    s = json.load(open(os.path.join(d, "summary.json")))
+    diag = read_diagnostics(os.path.join(d, "diagnostics.csv"))
+    l0 = s["spacing_m"]
+    late = [i for i, st in enumerate(diag["step"]) if st > 0]
+    E0 = diag["energy_total"][0]
+    W = [a + b for a, b in zip(diag["wave_maker_work"], diag["prescribed_work"])]
+    ratio = [(e - w) / E0 for e, w in zip(diag["energy_total"], W)]
+    speeds = [diag["max_courant"][i] * l0 / diag["dt"][i] for i in late if diag["dt"][i] > 0]
+    n = {
+        "summary": s,
+        "mass": diag["fluid_volume_error"][-1],
+        "removed": int(diag["particles_removed"][-1]),
+        "e_max": f"{max(ratio):.3f}",
+        "e_final": f"{ratio[-1]:.3f}",
+        "max_speed": f"{max(speeds):.3g}" if speeds else "-",
+        "dt_min": min(diag["dt"][i] for i in late) if late else math.nan,
+        "dt_max": max(diag["dt"][i] for i in late) if late else math.nan,
+        "ppe_max": s["ppe_iterations"]["max"],
+        "post_courant": f"{max(diag['max_courant'][i] for i in late):.2f}" if late else "-",
+        "eps_pct": f"{100 * max(diag['compressibility_mean'][i] for i in late):.1f}" if late else "-",
+        "diag": diag,
+    }
+    bodies_csv = os.path.join(d, "bodies.csv")
+    if os.path.exists(bodies_csv):
+        rows = list(csv.DictReader(open(bodies_csv)))
+        for body in s.get("bodies", {}):
+            zs = [(float(r["time"]), float(r["z"])) for r in rows if r["body"] == body]
+            lo = min(zs, key=lambda p: p[1])
+            n[f"body_{body}"] = (f"centre z {zs[0][1]:.3f} -> {zs[-1][1]:.3f} m, lowest {lo[1]:.3f} m at "
+                                 f"{lo[0]:.2f} s")
+    return n
+
+
+def outcome(name, s, chk):
+    if s["status"] == "failed":
+        m = re.search(r"step (\d+), t = ([-+0-9.eE]+) s", s.get("message", ""))
+        when = f" at t = {float(m.group(2)):.3g} s (step {m.group(1)})" if m else ""
+        text = f"**breakdown** `{s['reason']}`{when}, exit 5, last good output kept"
+        kind = "breakdown"
+    else:
+        text = "completed"
+        kind = "completed"
+    if chk is None:
+        text += "; not checked (see the log)"
+    elif chk["fail"]:
+        text += "; **checks FAIL**: " + "; ".join(chk["fail"][:2])
+        kind = "failed"
+    elif chk["pending_case"]:
+        keys = sorted({re.match(r"PENDING \[(\w+)\]", p).group(1) for p in chk["pending"] if p.startswith("PENDING [")})
+        text += f"; **defect** (pending test): {', '.join(keys)} fail"
+        kind = "pending"
+    else:
+        text += f"; all {chk['pass']} checks pass"
+    return kind, text
+
+
+def fmt_mass(n):
+    if n["removed"]:
+        return f"{n['mass']:+.1e} ({n['removed']} left the domain)"
+    return f"{n['mass']:.0f}"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runs", nargs="?", default=os.path.join(ROOT, "build", "tests", "stability", "runs"))
+    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "stability.md"))
+    args = ap.parse_args(argv)
+    runs = args.runs
+
+    rows, details = [], {}
+    for name, (expected, why) in CASES.items():
+        scene = f"input/stability/{name}.yaml"
+        stresses = scene_stresses(os.path.join(ROOT, scene))
+        if not os.path.exists(os.path.join(runs, name, "summary.json")):
+            rows.append(f"| [{name}](../{scene}) | {stresses} | not run | | | | | | |")
+            continue
+        n = numbers(runs, name)
+        chk = parse_check(os.path.join(runs, name + ".check"))
+        kind, text = outcome(name, n["summary"], chk)
+        why_text = why.format(**{k: v for k, v in n.items() if isinstance(v, (str, int))})
+        if kind != expected:
+            why_text = (f"**the outcome ({kind}) differs from the one this analysis was written for "
+                        f"({expected}): re-examine and update tests/stability/report.py.** ") + why_text
+        dt = f"{n['dt_min']:.2g} – {n['dt_max']:.2g}" if not math.isnan(n["dt_min"]) else "no output after t = 0"
+        rows.append(f"| [{name}](../{scene}) | {stresses} | {text} | {fmt_mass(n)} | {n['e_max']} ({n['e_final']}) | "
+                    f"{n['max_speed']} | {dt} | {n['ppe_max']} | {why_text} |")
+        details[name] = (n, chk)
+
+    out = []
+    w = out.append
+    w("# Stability: stiff and extreme cases")
+    w("")
+    w("Generated by `tests/stability/report.py` from the outputs of the stability tests; regenerate with")
+    w("")
+    w("    ctest --test-dir build -L stability; /usr/bin/python3 tests/stability/report.py")
+    w("")
+    w("(it runs nothing: it reads `build/tests/stability/runs`). Each case is a scene in "
+      "[`input/stability/`](../input/stability) (its first lines say what it shows) and a ctest test "
+      "`stability.NAME` (label `stability`, [tests/stability/CMakeLists.txt](../tests/stability/CMakeLists.txt)). "
+      "A run must either reach its end time with its invariants kept, or stop with a clear diagnostic "
+      "(what, where, when, in stderr and in `summary.json`'s `message`), exit code 5 and its last good "
+      "output kept. [`check_stability.py`](../tests/stability/check_stability.py) checks it; its "
+      "docstring states every check and bound:")
+    w("")
+    w("- **mass**: the particles are the mass; the fluid volume error must be exactly "
+      "−(particles that left the domain)/N, and none may leave unless the test allows it;")
+    w("- **energy**: `E(t) ≤ E0 + W(t) + δ` at every output (E = kinetic + potential of fluid and bodies, "
+      "W = wave-maker and prescribed work), δ = (ε_max + 0.01)·PE_rel: the fluid's volume floats with its "
+      "mean number-density error ε (≤ ε·PE_rel of potential energy, PE_rel = the fluid's initial potential "
+      "energy above its floor) and the known spurious wall velocities (≤ 10 % of √(gH)) carry ≤ 1 % of "
+      "PE_rel; the scheme itself only dissipates;")
+    w("- **no NaN**, no fluid particle inside a wall, PPE relative residual < 1e-7, and the case's body "
+      "checks; with `--courant` the time step rule, every step.")
+    w("")
+    w("A case that shows a defect the solver does not catch is *pending*: ctest reports it as skipped "
+      "while the defect is there and fails once it is gone (so that the mark is removed). The solver "
+      "was not changed for this suite; the defects are described below with a suggested fix.")
+    w("")
+    w("Columns: *mass error* = final fluid volume error; *E/E0* = largest (E − W)/E0 over the outputs "
+      "(final in brackets); *max speed* = the largest fluid speed at an output; *dt* = the range of the "
+      "steps at the outputs (every step for the `dt_*` cases), s; *PPE* = the most iterations of any solve.")
+    w("")
+    w("| case | what it stresses | outcome | mass error | E/E0 max (final) | max speed m/s | dt s | PPE it. | why |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    out.extend(rows)
+    w("")
+
+    # Diagnostics tests.
+    w("## The run's own error record")
+    w("")
+    w("[`check_diagnostics.py`](../tests/stability/check_diagnostics.py) (tests `stability.diagnostics_*`) "
+      "checks `diagnostics.csv` and `summary.json`'s `diagnostics` block on two runs, each bound stated "
+      "and justified in its docstring.")
+    w("")
+    for name in DIAGNOSTICS:
+        p = os.path.join(runs, name, "summary.json")
+        if not os.path.exists(p):
+            w(f"- `{name}`: not run.")
+            continue
+        n = numbers(runs, name)
+        chk = parse_check(os.path.join(runs, name + ".check"))
+        d = n["diag"]
+        E0 = d["energy_total"][0]
+        late = [i for i, st in enumerate(d["step"]) if st > 0]
+        status = "not checked" if chk is None else ("**FAIL**: " + "; ".join(chk["fail"]) if chk["fail"]
+                                                   else f"all {chk['pass']} checks pass")
+        if name.endswith("hydrostatic_2d"):
+            dev = max(abs(e - E0) for e in d["energy_total"])
+            ke = max(d["kinetic_fluid"])
+            w(f"- **hydrostatic tank** (`input/hydrostatic_2d.yaml`, 0.5 s, 2 ranks): {status}. "
+              f"|E − E0| ≤ {100 * dev / E0:.2f} % of E0 (bound 1 %), kinetic energy ≤ {100 * ke / d['potential_fluid'][0]:.3f} % "
+              f"of the potential (bound 1 %), compressibility mean ≤ {n['eps_pct']} % (bound 2 %), volume error 0, "
+              f"PPE {int(min(d['ppe_iterations'][i] for i in late))}–{int(max(d['ppe_iterations'][i] for i in late))} "
+              f"iterations, relative residual ≤ {max(d['ppe_relative_residual'][i] for i in late):.1e}.")
+        else:
+            w(f"- **dam break** (`input/dam_break_2d.yaml`, first 0.2 s, 2 ranks): {status}. "
+              f"PE {d['potential_fluid'][0]:.1f} → {d['potential_fluid'][-1]:.1f} J, KE 0 → {d['kinetic_fluid'][-1]:.1f} J, "
+              f"both monotone; E never above E0 (largest E − E0 = {max(e - E0 for e in d['energy_total']):+.3g} J, "
+              f"bound 0.2 % of E0), final E = {d['energy_total'][-1] / E0:.3f} E0.")
+        if chk:
+            for line in chk["pending"]:
+                w(f"  - {line.replace('PENDING (reported, not failing) ', 'reported, not failing: ')}")
+    w("")
+    w(DEFECTS)
+    text = "\n".join(out) + "\n"
+    os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
+    tmp = args.output + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, args.output)
+    print(f"wrote {args.output} ({len(rows)} cases from {runs})")
+    return 0
+
+
+DEFECTS = r"""## Defects found, with their analysis
+
+These are the solver's, not the suite's; each has a reproduction (2D, seconds) and a suggested
+fix for the owners of the files named. Run from the repository root with
+`OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1`.
+
+### 1. A closed box full of water blows up (`closed_box`)
+
+    mpirun -n 1 build/tsunagi input/stability/closed_box.yaml --output /tmp/closed
+
+Without a free surface no particle has the Dirichlet value P = 0, and the PPE's constant mode is
+fixed only by the pseudo-compressibility diagonal ρα/dt² (= 1 at dt = 1 ms, against Laplacian
+diagonals of about 3e4): the mean pressure is (γ/α)·⟨(n* − n0)/n0⟩ = 5e7 Pa times the mean
+number-density error, with nothing to anchor it. Measured in the particle files of this scene
+(by hand, with the build of this suite): the hydrostatic part (ρgH = 2.9 kPa from bottom to top) is right and the
+first wall layers carry the pressure of the fluid next to them, but the level drifts: at 0.2 s it
+is low enough that the top fifth of the box is negative and clamped to 0 (in a variant with a
+6-layer lid the whole field was once 0), at 0.4 s the mean is 9 kPa, at 0.55 s 34 kPa. Meanwhile
+fluid particles collect in the row under the lid (40 → 44 particles in the top row, its number
+density 11 % above n0 at 0.55 s), the centre of mass rises and the kinetic energy grows
+exponentially (0.003 J at 0.2 s, 0.05 J at 0.4 s, 0.23 J at 0.55 s: an e-folding time of about
+0.1 s) with the largest speeds at the top corners, until a particle is shot through the lid near
+its corner at t ≈ 0.6 s (velocity check, 308 m/s, exit 5, last good output at 0.55 s).
+Measured, to narrow it down: without gravity the box stays exactly at rest; a PPE tolerance of
+1e-12, dt = 0.5 ms, or no clamping of negative pressures all blow up at 0.59–0.62 s; a stronger
+number-density source (γ = 0.2) earlier, at 0.43 s; α = 1e-7 (100 times softer) completes 1 s
+with 0.2 m/s spurious velocities and an 11 kPa level; at l0 = 0.02 m (6 cm lid) the box
+completes 1 s with the energy 0.5 % above E0 and the kinetic energy still growing.
+
+*Suggested fix* (untested; `src/solver/pressure_solver.cpp`, `src/physics/mps.cpp`): when a
+connected fluid region has no surface particle, fix its pressure level explicitly (a reference
+row, or project the mean out of the right-hand side and pin the level to the hydrostatic value)
+instead of relying on α, and look at the PND source next to the lid (the accumulation under it
+is where the instability grows). `docs/numerics.md` says α makes a closed box solvable: it makes
+the matrix invertible, not the level well determined, and not the run stable.
+
+### 2. `time.courant: 1.0` is accepted but breaks down in the first step (`courant_limit`)
+
+    mpirun -n 1 build/tsunagi input/stability/courant_limit.yaml --output /tmp/c1
+
+At rest the limiter solves (u + g dt) dt = C l0 for dt: with u = 0 that is g dt² = C l0, i.e. in
+the first step every fluid particle is predicted to fall *C spacings*. With C = 1 the bottom
+fluid layer lands exactly on the floor's wall particles (r → 0, the weight re/r − 1 diverges) and
+the pressure throws a particle to 3e61 m/s in step 1; the velocity check catches it with a clear
+message. Measured with `--set time.courant=0.5` and `0.3` (same scene, dt_max 0.1): breakdowns at
+steps 2 and 4; the default 0.2 completes (`dt_beyond_limit`). With the default dt_max = 1 ms the
+limiter is not reached and C = 1 completes.
+
+*Suggested fix* (`src/core/scene.cpp`, `src/app/simulation.cpp` `chooseTimeStep()`): cap
+`time.courant` well below 1 (0.2 completes here, 0.3 does not) or, better, limit the gravity (and
+pressure) displacement separately, e.g. dt ≤ √(0.1 l0 / |a|), and document the range.
+
+### 3. The Courant limit does not see the step's own pressure kick (`dt_beyond_limit_still`)
+
+    mpirun -n 1 build/tsunagi input/stability/dt_beyond_limit_still.yaml --output /tmp/still
+
+With `dt_max` far beyond the limit the adaptive step is indeed cut (every step obeys
+(u + g dt) dt ≤ C l0 for the velocity *before* the step), but at rest that allows
+dt = √(C l0/g) = 14 ms: the still water falls 0.2 l0 onto the floor in one step, the PPE answers
+with a pressure that moves particles 2.6 l0 in the second step (post-step Courant number 2.6),
+the total energy jumps to 2.5 E0 within 25 ms and 80 particles are thrown out of the domain at up
+to 30 m/s. That is below the blow-up limit max(10, 20 √(g H_domain)) = 54 m/s, so the run
+"completes" and only the diagnostics show it (`max_courant`, `energy_total`,
+`particles_removed`). The dam break with the same settings (`dt_beyond_limit`) survives with a
+post-step Courant number of 0.69.
+
+*Suggested fix* (`src/app/simulation.cpp` `chooseTimeStep()`, `checkHealth()`): include the
+previous step's pressure acceleration |u'|/dt in the limit (or redo a step whose post-step
+Courant number exceeds 1), start from a small step and limit its growth (e.g. × 1.2 per step);
+and make `checkHealth()` flag a post-step Courant number above 1 and a total energy far above
+E0 + W, which no physical run shows.
+
+### 4. Spray passes between two wall particles into a wall (`box_drop`)
+
+    mpirun -n 1 build/tsunagi input/stability/box_drop.yaml --output /tmp/drop
+    # fluid particle 1024 (and its mirror 1974): x = 0.012 -> -0.004 m at z = 0.38 m, t = 0.16-0.18 s
+
+A splash particle flying at 1 m/s towards the left wall meets it at z = 0.38 m, exactly between
+the wall particles at z = 0.375 and 0.385. Alone, it is on the free surface (P = 0): only the
+collision model acts, and only for pairs closer than `collision_distance` = 0.5 l0 — but a
+particle passing midway between two wall particles l0 apart is never closer than 0.5 l0 to
+either. It crosses the first wall layer and slides down between the first and second layers for
+the rest of the run (inside the wall, pressured on both sides). The checker's `wall_leak` test
+(no fluid centre l0/4 deep inside the union of the wall particles' cells) finds it.
+
+*Suggested fix* (`src/physics/mps.cpp` `collide()`): a larger collision distance for fluid–wall
+pairs (0.6–0.7 l0 closes the gap for particles moving up to 0.2 l0 per step), or a geometric guard
+that reflects fluid particles crossing a wall face (the walls' boxes are known).
+
+### 5. Smaller issues
+
+- **The t = 0 output has no number density** (`src/app/simulation_run.cpp` `run()`): the first
+  `computeDiagnostics()` and particle file come before any `numberDensity()`, so the t = 0 row of
+  `diagnostics.csv` says compressibility mean = max = 1 and `particles_000000.h5` has
+  `number_density` = 0 and `free_surface` = 0 everywhere. `restoreCheckpoint()` already computes
+  them for a restart; the straight start should do the same. (Reported, not failing, by
+  `check_diagnostics.py`.)
+- **summary.json's diagnostics block lacks some maxima** (`simulation_output.cpp`
+  `writeSummary()`): there is no maximum of the total energy, the kinetic energy, the mean
+  compressibility or the fluid volume error, and no final Courant number — the energy maximum is
+  the number a stability check needs first. (Reported, not failing.)
+- **Energy in still water creeps up**: in the hydrostatic tank the potential energy rises by
+  0.36 % of E0 in 0.5 s and 1.9 % in 1 s (the column's volume grows with the particle disorder the
+  spurious wall velocities bring: mean |n − n0|/n0 1.2 % at 0.5 s); the bounds above allow for it.
+- `include/tsunagi/exit_codes.hpp` refers to `docs/exit-codes.md`, which does not exist (the exit
+  codes are in README.md and docs/scene.md).
+"""
+
+if __name__ == "__main__":
+    sys.exit(main())

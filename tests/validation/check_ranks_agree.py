@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""The same scene on 1 and on 2 ranks gives the same answer (to the tolerances of the issue).
+
+usage: check_ranks_agree.py WORKDIR CASE
+CASE dam_break:  the 2D dam break's surge front and total kinetic energy at t = 0.2 s agree
+                 within 1 %;
+CASE floating:   the 2D floating body's settled height (mean over t >= 1.5 s) within 0.5 %;
+CASE hydrostatic: the 2D tank's time-averaged probe pressures (t >= 0.3 s) within 0.1 %.
+The runs differ only in the order of floating-point sums (halo, reductions, the PPE's
+distribution), so any larger difference is a bug in the parallel plumbing. Runs tsunagi
+itself ($TSUNAGI_EXE).
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+import tsunagi_results as tr
+
+work, case = sys.argv[1], sys.argv[2]
+root = os.path.join(os.path.dirname(__file__), "..", "..", "input")
+exe = os.environ.get("TSUNAGI_EXE", "tsunagi")
+scenes = {"dam_break": ("dam_break_2d.yaml", ["time.end=0.2"]),
+          "floating": ("floating_body_2d.yaml", ["time.end=2.5", "output.particles=false"]),
+          "hydrostatic": ("hydrostatic_2d.yaml", ["output.particles=false"])}
+scene, sets = scenes[case]
+outs = {}
+ok = True
+for ranks in (1, 2):
+    out = os.path.join(work, f"{case}_np{ranks}")
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = ["mpirun", "-n", str(ranks), "--oversubscribe", exe, os.path.join(root, scene), "--output", out]
+    for kv in sets:
+        cmd += ["--set", kv]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    ok &= tr.check(r.returncode == 0, f"{scene} on {ranks} rank(s) completed")
+    outs[ranks] = out
+
+
+def rel(a, b):
+    return abs(a - b) / max(abs(a), abs(b), 1e-300)
+
+
+if case == "dam_break":
+    vals = {}
+    for n, out in outs.items():
+        t, f = tr.particle_files(out)[-1]
+        p = tr.load_particles(f, ("position", "kind"))
+        pos = p["position"][p["kind"] == 0]
+        front = pos[pos[:, 2] < 3 * tr.summary(out)["spacing_m"], 0].max()
+        d = tr.read_csv(os.path.join(out, "diagnostics.csv"))
+        vals[n] = (t, front, d["kinetic_fluid"][-1])
+        print(f"  {n} rank(s): t = {t:.4f} s, front x = {front:.5f} m, kinetic energy {d['kinetic_fluid'][-1]:.5f} J")
+    ok &= tr.check(abs(vals[1][0] - vals[2][0]) < 1e-12, "same output time")
+    ok &= tr.check(rel(vals[1][1], vals[2][1]) < 0.01, f"surge front within 1 % ({100 * rel(vals[1][1], vals[2][1]):.3f} %)")
+    ok &= tr.check(rel(vals[1][2], vals[2][2]) < 0.01, f"kinetic energy within 1 % ({100 * rel(vals[1][2], vals[2][2]):.3f} %)")
+elif case == "floating":
+    z = {}
+    for n, out in outs.items():
+        b = tr.read_csv(os.path.join(out, "bodies.csv"))
+        z[n] = float(np.mean(b["z"][b["time"] >= 1.5]))
+        print(f"  {n} rank(s): settled height {z[n]:.6f} m")
+    ok &= tr.check(rel(z[1], z[2]) < 0.005, f"settled heights within 0.5 % ({100 * rel(z[1], z[2]):.4f} %)")
+elif case == "hydrostatic":
+    for name in ("p_bottom", "p_mid"):
+        v = {}
+        for n, out in outs.items():
+            pr = tr.read_csv(os.path.join(out, "probes.csv"))
+            v[n] = float(np.mean(pr[name][pr["time"] >= 0.3]))
+        print(f"  {name}: {v[1]:.3f} Pa on 1 rank, {v[2]:.3f} Pa on 2 ranks")
+        ok &= tr.check(rel(v[1], v[2]) < 0.001, f"{name} within 0.1 % ({100 * rel(v[1], v[2]):.4f} %)")
+sys.exit(0 if ok else 1)
