@@ -2,8 +2,9 @@
 """The same scene on 1 and on 2 ranks gives the same answer (to the tolerances of the issue).
 
 usage: check_ranks_agree.py WORKDIR CASE
-CASE dam_break:  the 2D dam break's surge front and total kinetic energy at t = 0.2 s agree
-                 within 1 %;
+CASE dam_break:  the 2D dam break's surge front (mean x of the five leading particles on the
+                 floor: a single particle jitters by about l0, 1 % of the front) and total
+                 kinetic energy at t = 0.2 s agree within 1 %;
 CASE floating:   the 2D floating body's settled height (mean over t >= 1.5 s) within 0.5 %;
 CASE hydrostatic: the 2D tank's time-averaged probe pressures (t >= 0.3 s) within 0.1 %.
 The runs differ only in the order of floating-point sums (halo, reductions, the PPE's
@@ -50,7 +51,8 @@ if case == "dam_break":
         t, f = tr.particle_files(out)[-1]
         p = tr.load_particles(f, ("position", "kind"))
         pos = p["position"][p["kind"] == 0]
-        front = pos[pos[:, 2] < 3 * tr.summary(out)["spacing_m"], 0].max()
+        floor = np.sort(pos[pos[:, 2] < 3 * tr.summary(out)["spacing_m"], 0])
+        front = float(np.mean(floor[-5:]))  # the five leading particles: one alone jitters by ~l0
         d = tr.read_csv(os.path.join(out, "diagnostics.csv"))
         vals[n] = (t, front, d["kinetic_fluid"][-1])
         print(f"  {n} rank(s): t = {t:.4f} s, front x = {front:.5f} m, kinetic energy {d['kinetic_fluid'][-1]:.5f} J")
