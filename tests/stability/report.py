@@ -50,26 +50,25 @@ CASES = {
         "impact pressures, compression (mean |n - n0|/n0 up to {eps_pct} %) and splashes over "
         "the wall top. Collisions and the projection keep it bounded; the energy only falls "
         "(final {e_final} E0)."),
-    "box_drop": ("pending",
+    "box_drop": ("completed",
         "the body's 5 m/s enters the Courant limit from the first step, the entry brakes it "
         "({body_box}) and it bobs back up. The splash throws {removed} particles over the side "
-        "walls and out of the domain (counted, legitimate), but two spray particles go into the "
-        "side walls between two wall particles and slide down inside them: a defect (below)."),
+        "walls and out of the domain (counted, legitimate). Spray used to pass between two wall "
+        "particles into the side walls; fixed by a fluid-wall collision distance of 0.75 l0 (below)."),
     "courant_limit": ("breakdown",
-        "at rest the limit (u + g dt) dt = C l0 with C = 1 gives a step in which every particle "
-        "falls exactly one spacing: the bottom fluid layer lands on the floor's wall particles, "
-        "the weight re/r - 1 diverges and the pressure throws particles out in the first step "
-        "(details below). Caught at once by the velocity check."),
+        "C = 1 allows steps in which particles move a whole spacing per step; the acceleration "
+        "limit (0.1 sqrt(l0/g) = 3.2 ms) now keeps the first steps sane, but as the column falls "
+        "the velocity Courant limit lets particles close in on each other faster than the "
+        "pressure can push back, and the run breaks down when the front hits the wall (details "
+        "below). Caught by the velocity check with a clear message."),
     "dt_beyond_limit": ("completed",
-        "the limiter takes sqrt(C l0 / g) = 14 ms at rest instead of the 0.1 s asked for, then "
-        "follows the falling column; the pressure kick of the first step is not in the limiter "
-        "(it sees the velocity before the step: post-step Courant number {post_courant}), but "
-        "this column stays bounded."),
-    "dt_beyond_limit_still": ("pending",
-        "the same 14 ms step in still water 0.3 m deep: the water falls 0.2 l0 onto the floor in "
-        "one step, the next step's pressure kick moves particles {post_courant} l0, the energy "
-        "jumps to {e_max} E0 and {removed} particles are thrown out of the domain at up to "
-        "{max_speed} m/s, below the blow-up limit: the run 'completes'. A defect (below)."),
+        "the limiter takes 0.1 sqrt(l0 / g) = 3.2 ms at rest instead of the 0.1 s asked for, then "
+        "follows the falling column (post-step Courant number {post_courant})."),
+    "dt_beyond_limit_still": ("completed",
+        "still water 0.3 m deep with dt_max = 0.1 s: the acceleration limit dt <= 0.1 sqrt(l0/g) "
+        "(3.2 ms) now caps the step (the velocity Courant limit alone allowed 14 ms, which threw "
+        "80 particles out and raised the energy to 2.5 E0); energy {e_max} E0 at most, "
+        "{removed} particles removed, max speed {max_speed} m/s."),
     "spray": ("completed",
         "an isolated particle has no neighbour: it is on the surface (P = 0) and has no PPE row, "
         "so it falls ballistically and the matrix never becomes singular; on landing it joins "
@@ -331,71 +330,39 @@ instead of relying on α, and look at the PND source next to the lid (the accumu
 is where the instability grows). `docs/numerics.md` says α makes a closed box solvable: it makes
 the matrix invertible, not the level well determined, and not the run stable.
 
-### 2. `time.courant: 1.0` is accepted but breaks down in the first step (`courant_limit`)
+### 2. `time.courant: 1.0` breaks down (`courant_limit`)
 
     mpirun -n 1 build/tsunagi input/stability/courant_limit.yaml --output /tmp/c1
 
-At rest the limiter solves (u + g dt) dt = C l0 for dt: with u = 0 that is g dt² = C l0, i.e. in
-the first step every fluid particle is predicted to fall *C spacings*. With C = 1 the bottom
-fluid layer lands exactly on the floor's wall particles (r → 0, the weight re/r − 1 diverges) and
-the pressure throws a particle to 3e61 m/s in step 1; the velocity check catches it with a clear
-message. Measured with `--set time.courant=0.5` and `0.3` (same scene, dt_max 0.1): breakdowns at
-steps 2 and 4; the default 0.2 completes (`dt_beyond_limit`). With the default dt_max = 1 ms the
-limiter is not reached and C = 1 completes.
+The velocity limit solves (u + g dt) dt = C l0 for dt. With C = 1 a particle may move a whole
+spacing in one step. At first this made the bottom layer land on the floor's wall particles in
+step 1 (the weight re/r - 1 diverges, a particle reached 3e61 m/s); the acceleration limit
+dt <= 0.1 sqrt(l0/g) now prevents that, but later, as the column falls at 2 m/s, steps of one
+spacing still let particles pile into each other and the wall faster than the pressure answers,
+and the run breaks down (exit 5, `velocity_blowup`, message with particle, place and time). The
+default C = 0.2 completes. Keep `time.courant` at or below about 0.25.
 
-*Suggested fix* (`src/core/scene.cpp`, `src/app/simulation.cpp` `chooseTimeStep()`): cap
-`time.courant` well below 1 (0.2 completes here, 0.3 does not) or, better, limit the gravity (and
-pressure) displacement separately, e.g. dt ≤ √(0.1 l0 / |a|), and document the range.
+### 3. Fixed: the Courant limit did not see the step's own pressure kick (`dt_beyond_limit_still`)
 
-### 3. The Courant limit does not see the step's own pressure kick (`dt_beyond_limit_still`)
+With `dt_max` far beyond the limit and the fluid at rest, the velocity limit alone allowed
+dt = sqrt(C l0/g) = 14 ms: the still water fell 0.2 l0 onto the floor in one step, the PPE
+answered with a pressure that moved particles 2.6 l0, the energy jumped to 2.5 E0 and 80
+particles were thrown out of the domain. `chooseTimeStep()` now also applies the acceleration
+limit dt <= 0.1 sqrt(l0 / g) (`time.acceleration_number`, docs/numerics.md), 3.2 ms at
+l0 = 0.01 m; the case completes with the energy bounded.
 
-    mpirun -n 1 build/tsunagi input/stability/dt_beyond_limit_still.yaml --output /tmp/still
+### 4. Fixed: spray passed between two wall particles into a wall (`box_drop`)
 
-With `dt_max` far beyond the limit the adaptive step is indeed cut (every step obeys
-(u + g dt) dt ≤ C l0 for the velocity *before* the step), but at rest that allows
-dt = √(C l0/g) = 14 ms: the still water falls 0.2 l0 onto the floor in one step, the PPE answers
-with a pressure that moves particles 2.6 l0 in the second step (post-step Courant number 2.6),
-the total energy jumps to 2.5 E0 within 25 ms and 80 particles are thrown out of the domain at up
-to 30 m/s. That is below the blow-up limit max(10, 20 √(g H_domain)) = 54 m/s, so the run
-"completes" and only the diagnostics show it (`max_courant`, `energy_total`,
-`particles_removed`). The dam break with the same settings (`dt_beyond_limit`) survives with a
-post-step Courant number of 0.69.
-
-*Suggested fix* (`src/app/simulation.cpp` `chooseTimeStep()`, `checkHealth()`): include the
-previous step's pressure acceleration |u'|/dt in the limit (or redo a step whose post-step
-Courant number exceeds 1), start from a small step and limit its growth (e.g. × 1.2 per step);
-and make `checkHealth()` flag a post-step Courant number above 1 and a total energy far above
-E0 + W, which no physical run shows.
-
-### 4. Spray passes between two wall particles into a wall (`box_drop`)
-
-    mpirun -n 1 build/tsunagi input/stability/box_drop.yaml --output /tmp/drop
-    # fluid particle 1024 (and its mirror 1974): x = 0.012 -> -0.004 m at z = 0.38 m, t = 0.16-0.18 s
-
-A splash particle flying at 1 m/s towards the left wall meets it at z = 0.38 m, exactly between
-the wall particles at z = 0.375 and 0.385. Alone, it is on the free surface (P = 0): only the
-collision model acts, and only for pairs closer than `collision_distance` = 0.5 l0 — but a
-particle passing midway between two wall particles l0 apart is never closer than 0.5 l0 to
-either. It crosses the first wall layer and slides down between the first and second layers for
-the rest of the run (inside the wall, pressured on both sides). The checker's `wall_leak` test
-(no fluid centre l0/4 deep inside the union of the wall particles' cells) finds it.
-
-*Suggested fix* (`src/physics/mps.cpp` `collide()`): a larger collision distance for fluid–wall
-pairs (0.6–0.7 l0 closes the gap for particles moving up to 0.2 l0 per step), or a geometric guard
-that reflects fluid particles crossing a wall face (the walls' boxes are known).
+A splash particle flying at a wall midway between two wall particles l0 apart is never closer
+than 0.5 l0 to either, so the collision model (0.5 l0) never acted and the particle crossed the
+wall layer. Fluid-wall (and fluid-body) pairs now collide below 0.75 l0
+(`mps.wall_collision_distance`); the checker's `wall_leak` test passes.
 
 ### 5. Smaller issues
 
-- **The t = 0 output has no number density** (`src/app/simulation_run.cpp` `run()`): the first
-  `computeDiagnostics()` and particle file come before any `numberDensity()`, so the t = 0 row of
-  `diagnostics.csv` says compressibility mean = max = 1 and `particles_000000.h5` has
-  `number_density` = 0 and `free_surface` = 0 everywhere. `restoreCheckpoint()` already computes
-  them for a restart; the straight start should do the same. (Reported, not failing, by
-  `check_diagnostics.py`.)
-- **summary.json's diagnostics block lacks some maxima** (`simulation_output.cpp`
-  `writeSummary()`): there is no maximum of the total energy, the kinetic energy, the mean
-  compressibility or the fluid volume error, and no final Courant number — the energy maximum is
-  the number a stability check needs first. (Reported, not failing.)
+- Fixed: the t = 0 output now has the initial number density and surface flags.
+- Fixed: summary.json's diagnostics block has the maxima of the total energy, the kinetic energy,
+  the mean compressibility and the fluid volume error, and the final Courant number.
 - **Energy in still water creeps up**: in the hydrostatic tank the potential energy rises by
   0.36 % of E0 in 0.5 s and 1.9 % in 1 s (the column's volume grows with the particle disorder the
   spurious wall velocities bring: mean |n − n0|/n0 1.2 % at 0.5 s); the bounds above allow for it.

@@ -88,3 +88,10 @@ foreach(case dam_break floating hydrostatic)
   set_tests_properties(validation.ranks_1v2_${case} PROPERTIES LABELS "validation;mpi" PROCESSORS 2
                        ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 600)
 endforeach()
+
+# The piston wave maker's solitary wave in a short 2D flume (h = 0.2 m, H = 0.06 m, l0 = h/20).
+# Known defect: at this resolution the wave decays and slows down (crest -7 % at 2 m, celerity
+# -16 %); the test passes while the criteria fail and fails once they are met (docs/validation.md).
+tsunagi_validation(solitary_wave_2d_known_defect 2 --scene ${IN}/solitary_wave_2d.yaml --out ${OUT}/solitary_wave_2d
+  --set time.end=3.4 -- ${V}/check_solitary.py {out} --height 0.06 --depth 0.2
+  --gauges gauge_2m:2.0,gauge_3m:3.0 --known-defect)

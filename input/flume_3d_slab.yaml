@@ -1,0 +1,31 @@
+# The solitary-wave flume of the paper (section 5) as a 3D slab 5 particles wide with periodic
+# sides (the flume is 0.78 m wide and uniform across; the periodic slab stands for it): uniform depth 0.45 m; a vertical
+# seawall 0.46 m high at 14 m from the piston wave maker; the apron behind it at the seawall's
+# crest; on the apron, 0.5 m behind the wall, a fixed rectangular structure 0.035 m high and
+# 0.05 m long (2300 kg/m^3); a pressure gauge on its front face 0.01 m above its base
+# (0.05 s averages, sampled every step); wave gauges 2.0 m and 4.0 m from the paddle.
+# Waves: H = 0.030 (here), 0.039, 0.048 m with --set wave_makers.0.height=0.039.
+# The paper used l0 = 0.01 m (about 350,000 particles, a cluster job); coarser
+# for quick studies with --set spacing=0.02. Loads: bodies.csv (force and moment on the
+# structure, 1000 Hz), probes.csv (gauge pressure, wave gauges).
+title: solitary wave on a seawall (paper flume, periodic 3D slab)
+dimension: 3
+spacing: 0.01
+time: {end: 10.0, dt_max: 1.0e-3, output_interval: 0.1, probe_interval: 0.001, bodies_interval: 0.001}
+fluid: {density: 1000, viscosity: 1.0e-6}
+gravity: [0, 0, -9.81]
+domain: {min: [-0.8, 0, -0.1], max: [16.2, 0.05, 1.2], periodic: [false, true, false]}
+geometry:
+  - {type: tank,  min: [-0.6, 0, 0], max: [16.0, 0.05, 0.8]}
+  - {type: fluid, min: [0, 0, 0], max: [14.0, 0.05, 0.45]}
+  - {type: solid, min: [14.0, 0, 0], max: [16.0, 0.05, 0.46]}      # seawall and apron (land)
+wave_makers:
+  - {name: piston, law: solitary, height: 0.030, depth: 0.45, paddle: {min: [-0.05, 0, 0], max: [0, 0.05, 0.8]}}
+bodies:
+  - {name: structure, shape: box, center: [14.525, 0.025, 0.4775], size: [0.05, 0.05, 0.035], density: 2300, motion: fixed}
+probes:
+  - {name: p_front, type: pressure, position: [14.5, 0.025, 0.47], window: 0.05}
+  - {name: gauge_2m, type: wave_gauge, x: 2.0, y: 0.025, still_level: 0.45}
+  - {name: gauge_4m, type: wave_gauge, x: 4.0, y: 0.025, still_level: 0.45}
+  - {name: gauge_wall, type: wave_gauge, x: 13.9, y: 0.025, still_level: 0.45}
+output: {directory: out/flume_3d_slab}
