@@ -13,7 +13,7 @@ namespace tsunagi {
 struct DomainStats {
   long rebuilds = 0, repartitions = 0;
   std::int64_t removedFluid = 0, removedOther = 0;  // left the domain so far
-  double imbalance = 1.0;       // max / mean owned particles, at the last rebuild
+  double imbalance = 1.0;       // max / mean work (owned particles, dummies a quarter), at the last rebuild
   double ghostFraction = 0.0;   // ghosts / owned, summed over ranks, at the last rebuild
   std::int64_t globalOwned = 0;
 };
@@ -50,6 +50,7 @@ class Domain {
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1, dim_ = 3;
   double re_, skin_, imbalanceLimit_;
+  double repartitionBar_ = 0;  // raised while the partition cannot reach the limit
   Decomposition dec_;
   Halo halo_;
   NeighbourList neighbours_;

@@ -152,6 +152,7 @@ class Simulation {
   double nextOutput_ = 0, nextProbe_ = 0, nextBodies_ = 0, lastBodiesTime_ = -1;
   std::ofstream bodiesCsv_, probesCsv_, diagnosticsCsv_;
   double wallStart_ = 0, lastProgress_ = 0, wallAtRestart_ = 0;
+  long lastProgressStep_ = -1;
   long stepsAtStart_ = 0;
   double tAtStart_ = 0;
   double particleSteps_ = 0;

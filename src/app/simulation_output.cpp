@@ -234,7 +234,9 @@ void Simulation::writeOutputs(bool force) {
 void Simulation::printProgress(bool force) {
   const double now = MPI_Wtime();
   if (!force && now - lastProgress_ < scene_.time.progressInterval) return;
+  if (force && step_ == lastProgressStep_) return;  // the final line would repeat the last
   lastProgress_ = now;
+  lastProgressStep_ = step_;
   if (rank_ != 0) return;
   const double wall = now - wallStart_;
   const double done = t_ / scene_.time.end;

@@ -24,8 +24,12 @@ void Domain::distribute(Particles& p) {
 
 void Domain::repartition(Particles& p) {
   std::vector<std::int64_t> weights(static_cast<std::size_t>(dec_.numBlocks()), 0);
+  // Work per particle: dummies only enter the neighbour search and the number density, the
+  // others also the PPE (most of a step's time), so a dummy counts a quarter (docs/performance.md:
+  // with equal weights the busier rank did 1.4x the mean matrix work).
   for (std::size_t i = 0; i < p.numOwned; ++i)
-    if (dec_.grid().inside(p.position[i])) ++weights[static_cast<std::size_t>(dec_.blockOf(dec_.grid().wrap(p.position[i])))];
+    if (dec_.grid().inside(p.position[i]))
+      weights[static_cast<std::size_t>(dec_.blockOf(dec_.grid().wrap(p.position[i])))] += p.kind[i] == Kind::Dummy ? 1 : 4;
   TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, weights.data(), static_cast<int>(weights.size()), MPI_INT64_T, MPI_SUM, comm_));
   dec_.partition(comm_, weights);
   ++stats_.repartitions;
@@ -38,18 +42,29 @@ void Domain::rebuild(Particles& p) {
   stats_.removedFluid += removed[0];
   stats_.removedOther += removed[1];
 
-  long long owned = static_cast<long long>(p.numOwned), maxOwned = 0, total = 0;
-  TSUNAGI_MPI(MPI_Allreduce(&owned, &maxOwned, 1, MPI_LONG_LONG, MPI_MAX, comm_));
+  // Imbalance of the work the partition balances (dummies count a quarter, see repartition()).
+  auto load = [&p] {
+    long long w = 0;
+    for (std::size_t i = 0; i < p.numOwned; ++i) w += p.kind[i] == Kind::Dummy ? 1 : 4;
+    return w;
+  };
+  long long owned = static_cast<long long>(p.numOwned), total = 0, mine = load(), maxLoad = 0, sumLoad = 0;
   TSUNAGI_MPI(MPI_Allreduce(&owned, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_));
-  const double mean = static_cast<double>(total) / size_;
-  stats_.imbalance = mean > 0 ? maxOwned / mean : 1.0;
+  TSUNAGI_MPI(MPI_Allreduce(&mine, &maxLoad, 1, MPI_LONG_LONG, MPI_MAX, comm_));
+  TSUNAGI_MPI(MPI_Allreduce(&mine, &sumLoad, 1, MPI_LONG_LONG, MPI_SUM, comm_));
+  const double meanLoad = static_cast<double>(sumLoad) / size_;
+  stats_.imbalance = meanLoad > 0 ? maxLoad / meanLoad : 1.0;
   stats_.globalOwned = total;
-  if (size_ > 1 && stats_.imbalance > imbalanceLimit_ && total > 0) {
+  // Repartition when the imbalance passes the limit, but not again and again when the blocks
+  // cannot do better (one small body alone in a large domain): after a repartition the bar
+  // rises to 10 % above what it achieved.
+  if (size_ > 1 && stats_.imbalance > std::max(imbalanceLimit_, repartitionBar_) && total > 0) {
     repartition(p);
     migrate(comm_, dec_, p);
-    owned = static_cast<long long>(p.numOwned);
-    TSUNAGI_MPI(MPI_Allreduce(&owned, &maxOwned, 1, MPI_LONG_LONG, MPI_MAX, comm_));
-    stats_.imbalance = maxOwned / mean;
+    mine = load();
+    TSUNAGI_MPI(MPI_Allreduce(&mine, &maxLoad, 1, MPI_LONG_LONG, MPI_MAX, comm_));
+    stats_.imbalance = maxLoad / meanLoad;
+    repartitionBar_ = stats_.imbalance > imbalanceLimit_ ? 1.1 * stats_.imbalance : 0.0;
   }
 
   halo_.build(comm_, dec_, p);

@@ -95,3 +95,8 @@ endforeach()
 tsunagi_validation(solitary_wave_2d_known_defect 2 --scene ${IN}/solitary_wave_2d.yaml --out ${OUT}/solitary_wave_2d
   --set time.end=3.4 -- ${V}/check_solitary.py {out} --height 0.06 --depth 0.2
   --gauges gauge_2m:2.0,gauge_3m:3.0 --known-defect)
+
+# The benchmark script works (a tiny run; speed is measured by scripts/bench, never by tests).
+add_test(NAME bench.quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench --quick --exe $<TARGET_FILE:tsunagi>
+         --out ${CMAKE_CURRENT_BINARY_DIR}/bench_quick/performance.md --workdir ${CMAKE_CURRENT_BINARY_DIR}/bench_quick)
+set_tests_properties(bench.quick PROPERTIES LABELS bench PROCESSORS 2 ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 300)
