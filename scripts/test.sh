@@ -6,4 +6,6 @@ install_dependencies
 build_tsunagi
 cd "$BUILD_DIR"
 echo "== running the test suite"
-ctest --output-on-failure --timeout 900 "$@"
+# Tests declare how many cores they use (PROCESSORS), so ctest never runs more than the
+# machine has at once.
+ctest --output-on-failure --timeout 1200 -j "$JOBS" "$@"

@@ -100,3 +100,10 @@ tsunagi_validation(solitary_wave_2d_known_defect 2 --scene ${IN}/solitary_wave_2
 add_test(NAME bench.quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench --quick --exe $<TARGET_FILE:tsunagi>
          --out ${CMAKE_CURRENT_BINARY_DIR}/bench_quick/performance.md --workdir ${CMAKE_CURRENT_BINARY_DIR}/bench_quick)
 set_tests_properties(bench.quick PROPERTIES LABELS bench PROCESSORS 2 ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 300)
+
+# Error against run time: scripts/validate --quick runs every validation case over a short
+# ladder of resolutions (and one 2-rank run) and fails if any error exceeds its tolerance.
+add_test(NAME validation.validate_quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/validate --quick
+         --exe $<TARGET_FILE:tsunagi> --work ${CMAKE_CURRENT_BINARY_DIR}/validate_quick)
+set_tests_properties(validation.validate_quick PROPERTIES LABELS validation PROCESSORS 2
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 1200)
