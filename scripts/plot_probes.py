@@ -24,31 +24,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def summary(outdir):
-    try:
-        with open(os.path.join(outdir, "summary.json")) as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return {}
-
-
-def run_labels(outdirs):
-    """Shortest trailing path that tells the runs apart, with l0 and ranks from summary.json."""
-    parts = [os.path.normpath(os.path.abspath(d)).split(os.sep) for d in outdirs]
-    depth = 1
-    while depth < max(len(p) for p in parts) and len({tuple(p[-depth:]) for p in parts}) < len(parts):
-        depth += 1
-    labels = []
-    for d, p in zip(outdirs, parts):
-        s = summary(d)
-        extra = []
-        if "spacing_m" in s:
-            extra.append(f"l0 = {s['spacing_m']:g} m")
-        if "ranks" in s:
-            extra.append(f"{s['ranks']} rank{'s' if s['ranks'] > 1 else ''}")
-        labels.append(os.path.join(*p[-depth:]) + (f" ({', '.join(extra)})" if extra else ""))
-    return labels
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tsunagi_plots import run_labels, summary  # noqa: E402
 
 
 def read_probes(path):
