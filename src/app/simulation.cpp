@@ -36,41 +36,6 @@ const char* kindName(int k) {
   return names[k];
 }
 
-std::string fmt(double v, int prec = 4) {
-  std::ostringstream s;
-  s << std::setprecision(prec) << v;
-  return s.str();
-}
-
-std::string duration(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  std::ostringstream o;
-  const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600) o << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
-  else if (t >= 60) o << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
-  else o << t << "s";
-  return o.str();
-}
-
-/// Write text to path atomically (tmp + rename) from the calling rank.
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw IoError("cannot write '" + tmp + "': " + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) throw IoError("write to '" + tmp + "' failed: " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw IoError("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
-}
-
-double peakMemoryMiB() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is KiB on Linux
-}
 }  // namespace
 
 const char* breakdownName(Breakdown b) {
