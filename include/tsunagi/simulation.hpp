@@ -114,6 +114,7 @@ class Simulation {
   double t_ = 0, lastDt_ = 0;
   long step_ = 0;
   bool forceRebuild_ = false;
+  double velocityLimit_ = 10;  // m/s, a faster particle is a numerical blow-up
 
   std::vector<RigidBodyState> bodies_;
   std::vector<Eigen::Matrix<double, 6, 1>> bodyLoads_;  // fluid force, torque per body

@@ -102,6 +102,8 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
   probeWindows_.resize(scene_.probes.size());
   probeValues_.assign(scene_.probes.size(), 0.0);
   const Box dom = simulationDomain(scene_);
+  // Blow-up limit: far above any speed gravity can give within the domain's height.
+  velocityLimit_ = std::max(10.0, 20.0 * std::sqrt(norm(scene_.gravity) * (dom.hi.z - dom.lo.z)));
   for (const auto& pr : scene_.probes) {
     Vec3 x = pr.position;
     if (pr.type == ProbeType::WaveGauge) x.z = 0.5 * (dom.lo.z + dom.hi.z);
@@ -388,7 +390,7 @@ void Simulation::checkHealth() {
   // Local check, then agreement: the lowest rank that found a problem tells everyone.
   int code = 0;
   std::string message;
-  const double limit = std::max(10.0, 20.0 * std::sqrt(norm(scene_.gravity) * (simulationDomain(scene_).hi.z - simulationDomain(scene_).lo.z)));
+  const double limit = velocityLimit_;
   for (std::size_t i = 0; i < p_.numOwned && code == 0; ++i) {
     const Vec3& x = p_.position[i];
     const Vec3& v = p_.velocity[i];
