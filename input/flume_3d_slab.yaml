@@ -3,7 +3,9 @@
 # seawall 0.46 m high at 14 m from the piston wave maker; the apron behind it at the seawall's
 # crest; on the apron, 0.5 m behind the wall, a fixed rectangular structure 0.035 m high and
 # 0.05 m long (2300 kg/m^3); a pressure gauge on its front face 0.01 m above its base
-# (0.05 s averages, sampled every step); wave gauges 2.0 m and 4.0 m from the paddle.
+# (0.05 s averages, sampled every step); wave gauges 2.0 m and 4.0 m from the paddle,
+# one 0.1 m before the seawall and one on the apron 5 cm in front of the structure (the
+# inundation depth).
 # Waves: H = 0.030 (here), 0.039, 0.048 m with --set wave_makers.0.height=0.039.
 # The paper used l0 = 0.01 m (about 350,000 particles, a cluster job); coarser
 # for quick studies with --set spacing=0.02. Loads: bodies.csv (force and moment on the
@@ -28,4 +30,5 @@ probes:
   - {name: gauge_2m, type: wave_gauge, x: 2.0, y: 0.025, still_level: 0.45}
   - {name: gauge_4m, type: wave_gauge, x: 4.0, y: 0.025, still_level: 0.45}
   - {name: gauge_wall, type: wave_gauge, x: 13.9, y: 0.025, still_level: 0.45}
+  - {name: gauge_apron, type: wave_gauge, x: 14.45, y: 0.025, bed: 0.46, still_level: 0.46}   # inundation depth in front of the structure
 output: {directory: out/flume_3d_slab}

@@ -1,19 +1,18 @@
 #!/usr/bin/python3
-"""The paper's Fig. 9 for flume runs: wave gauges, gauge pressure, and peak pressure against H.
+"""The paper's Fig. 9 for flume runs: wave gauges, gauge pressure and force, peaks against H.
 
-usage: scripts/plot_flume.py OUTDIR [OUTDIR...] [-o PNG]
-Each OUTDIR is a run of input/flume_2d.yaml (or flume_3d_slab.yaml) with one wave height
-(--set wave_makers.0.height=...). Reads probes.csv (wave gauges: columns starting with
-"gauge"; pressure probes: the others, already averaged over their window, 0.05 s in the
-flume scenes) and the wave height from the scene text stored in the particle files or from
-summary.json's title. Panels: surface elevation at every gauge; pressure at every pressure
-probe; peak pressure against H (one point per run, sorted by H), which the paper shows to grow
-monotonically with H.
+usage: scripts/plot_flume.py OUTDIR [OUTDIR...] [-o PNG] [--structure-height 0.035] [--width B]
+Each OUTDIR is a run of input/flume_2d.yaml (or flume_3d_slab.yaml with --width = its slab
+width) with one wave height (--set wave_makers.0.height=...). Reads probes.csv (wave gauges:
+columns starting with "gauge"; the pressure probe p_front) and bodies.csv (the force on the
+fixed structure), and the wave height from the scene text stored in the particle files.
+Panels: surface elevation at the gauges in the flume; inundation depth on the apron; gauge
+pressure and horizontal force (0.05 s averages, as the paper reports its pressure); peak
+pressure against H, which the paper shows to grow monotonically; peak force against H between
+the hydrostatic and Asakura estimates (tests/validation/tsunagi_results.py, flume_loads).
 """
 import argparse
-import glob
 import os
-import re
 import sys
 
 import matplotlib
@@ -22,62 +21,60 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from tsunagi_plots import run_labels  # noqa: E402
-
-
-def wave_height(outdir):
-    """The wave maker's target H from the scene text stored in the run's files."""
-    import h5py
-    for f in sorted(glob.glob(os.path.join(outdir, "particles_*.h5")))[:1]:
-        with h5py.File(f, "r") as h:
-            text = h.attrs["scene"]
-            text = text.decode() if isinstance(text, bytes) else str(text)
-            m = re.search(r"height:\s*([0-9.eE+-]+)", text)
-            if m:
-                return float(m.group(1))
-    return float("nan")
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "tests", "validation"))
+import tsunagi_results as tr  # noqa: E402
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("outdirs", nargs="+", metavar="OUTDIR")
     ap.add_argument("-o", "--output")
+    ap.add_argument("--structure-height", type=float, default=0.035)
+    ap.add_argument("--width", type=float)
     args = ap.parse_args(argv)
-    labels = run_labels(args.outdirs)
-    fig, (ax_g, ax_p, ax_h) = plt.subplots(3, 1, figsize=(10, 11))
-    peaks = []
-    for outdir, label in zip(args.outdirs, labels):
-        path = os.path.join(outdir, "probes.csv")
-        if not os.path.exists(path):
-            print(f"note: {outdir} has no probes.csv, skipped")
-            continue
-        data = np.genfromtxt(path, delimiter=",", names=True)
-        t = data["time"]
-        H = wave_height(outdir)
-        for name in data.dtype.names[1:]:
-            if name.startswith("gauge"):
-                ax_g.plot(t, 100 * data[name], label=f"{label}: {name}")
-            else:
-                ax_p.plot(t, data[name], label=f"{label}: {name}")
-                peaks.append((H, float(np.nanmax(data[name])), label))
-    ax_g.set_ylabel("surface elevation [cm]")
-    ax_g.set_xlabel("t [s]")
-    ax_g.legend(fontsize="small")
-    ax_p.set_ylabel("pressure (window average) [Pa]")
-    ax_p.set_xlabel("t [s]")
-    if ax_p.lines:
-        ax_p.legend(fontsize="small")
-    if peaks:
-        peaks.sort()
-        ax_h.plot([100 * p[0] for p in peaks], [p[1] for p in peaks], "o-")
-    ax_h.set_xlabel("incident wave height H [cm]")
-    ax_h.set_ylabel("peak pressure [Pa]")
-    ax_h.set_title("peak gauge pressure against H (paper Fig. 9)")
+    loads = tr.flume_loads(args.outdirs, structure_height=args.structure_height, width=args.width)
+    rows = loads["rows"]
+    fig, axs = plt.subplots(3, 2, figsize=(13, 11))
+    (ax_g, ax_a), (ax_p, ax_f), (ax_ph, ax_fh) = axs
+    for r in rows:
+        label = f"H = {100 * r['H']:.1f} cm"
+        pr = tr.read_csv(os.path.join(r["outdir"], "probes.csv"))
+        t = pr["time"]
+        for name, style in (("gauge_2m", "-"), ("gauge_4m", ":"), ("gauge_wall", "--")):
+            if name in pr:
+                ax_g.plot(t, 100 * pr[name], style, lw=0.8, label=f"{label}, {name}")
+        if "gauge_apron" in pr:
+            ax_a.plot(t, 100 * tr._moving_average(t, pr["gauge_apron"], 0.05), label=label)
+        line, = ax_p.plot(t, tr._moving_average(t, pr["p_front"], 0.05), label=label)
+        bd = tr.read_csv(os.path.join(r["outdir"], "bodies.csv"))
+        sel = np.array([b == "structure" for b in bd["body"]])
+        ax_f.plot(bd["time"][sel], tr._moving_average(bd["time"][sel], bd["fx"][sel], 0.05), color=line.get_color(),
+                  label=label)
+    ax_g.set(xlabel="t [s]", ylabel="surface elevation [cm]", title="wave gauges in the flume")
+    ax_a.set(xlabel="t [s]", ylabel="depth [cm]", title="inundation depth 5 cm in front of the structure (0.05 s avg.)")
+    ax_p.set(xlabel="t [s]", ylabel="pressure [Pa]", title="gauge pressure on the front face (0.05 s avg.)")
+    unit = "N/m" if rows and rows[0]["width"] == 1.0 else "N"
+    ax_f.set(xlabel="t [s]", ylabel=f"force F_x [{unit}]", title="horizontal force on the structure (0.05 s avg.)")
+    Hs = [100 * r["H"] for r in rows]
+    ax_ph.plot(Hs, [r["p_peak"] for r in rows], "o-")
+    ax_ph.set(xlabel="incident wave height H [cm]", ylabel="peak pressure [Pa]",
+              title="peak gauge pressure against H (paper Fig. 9)")
+    ax_fh.plot(Hs, [r["f_peak"] for r in rows], "o-", label="tsunagi, peak")
+    ax_fh.plot(Hs, [r["f_hydrostatic"] for r in rows], "v--", label="hydrostatic rho g eta^2 B / 2")
+    ax_fh.plot(Hs, [r["f_asakura"] for r in rows], "^--", label="Asakura rho g (3 eta h_b - h_b^2/2) B")
+    ax_fh.set(xlabel="incident wave height H [cm]", ylabel=f"peak force [{unit}]",
+              title="peak force against H, eta = simulated inundation depth")
+    for ax in axs.flat:
+        ax.grid(alpha=0.3)
+        if ax.lines:
+            ax.legend(fontsize="x-small")
     fig.tight_layout()
     out = args.output or os.path.join(args.outdirs[0], "flume.png")
-    fig.savefig(out, dpi=100)
+    fig.savefig(out, dpi=90)
     print(f"wrote {out}")
+    tr.replay(loads["report"])
 
 
 if __name__ == "__main__":

@@ -85,7 +85,8 @@ namespace tsunagi {
 ///   F_i = -V (d / (Cn n0)) sum_j (P_i + P_j) r_ij w(r_ij) / r_ij^2,   V = l0^d.
 /// The pairwise (P_i + P_j) form is antisymmetric, so the sum over a closed body surface
 /// is a discrete surface integral of P n; Cn = 1 makes it exact for a uniform pressure on a
-/// flat lattice face (docs/numerics.md derives it).
+/// flat lattice face (docs/numerics.md derives it). For a wall particle i (a wave maker's
+/// paddle) only fluid and body neighbours count: the load of the water on the paddle.
 Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
                               std::size_t i, double cn);
 

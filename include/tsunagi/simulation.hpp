@@ -80,6 +80,7 @@ class Simulation {
   void numberDensityAndSurface();
   void solvePressure(double dt);
   void bodyForces();
+  void paddleWork(double dt);
   void correct(double dt);
   void integrateBodies(double dt);
   void sampleProbes(double dt);

@@ -203,6 +203,7 @@ void Simulation::advance() {
     numberDensityAndSurface();
     solvePressure(dt);
     if (!bodies_.empty()) bodyForces();
+    if (!paddles_.empty()) paddleWork(dt);
     correct(dt);
   }
   if (!bodies_.empty()) integrateBodies(dt);
@@ -306,6 +307,20 @@ void Simulation::bodyForces() {
       bodies_[b].fluidTorque[k] = loads[6 * b + 3 + k];
     }
   }
+}
+
+void Simulation::paddleWork(double dt) {
+  // Work of the wave makers on the water, W += F . U dt with F the eq. 15 load of the
+  // fluid on the paddle's wall particles: the energy budget's input (diagnostics.csv).
+  StageScope s(clock_, Stage::Bodies);
+  double power = 0;
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
+    if (p_.kind[i] != Kind::Wall || p_.group[i] < 0) continue;
+    const Vec3 f = pressureInteractionForce(p_, domain_->neighbours(), c_, i, 1.0);
+    power -= dot(f, p_.velocity[i]);  // the force of the paddle on the water is -f
+  }
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &power, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  diag_.waveMakerWork += power * dt;
 }
 
 void Simulation::correct(double dt) {

@@ -198,7 +198,8 @@ Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const
   Vec3 sum;
   for (const std::uint32_t j : nl.of(i)) {
     if (!hasPressure(p.kind[j])) continue;
-    if (p.kind[j] == Kind::Rigid && p.group[j] == p.group[i]) continue;  // same body: internal
+    if (p.kind[i] == Kind::Rigid && p.kind[j] == Kind::Rigid && p.group[j] == p.group[i]) continue;  // same body
+    if (p.kind[i] == Kind::Wall && p.kind[j] == Kind::Wall) continue;    // a paddle feels the fluid only
     const Vec3 rij = p.position[j] - p.position[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;

@@ -38,9 +38,13 @@ ${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/hydrostatic_2d.yaml --out ${PLOTS
 ${PY} ${S}/plot_bodies.py ${PLOTS}/floating ${PLOTS}/hydrostatic -o ${PLOTS}/bodies.png
 ${PY} ${S}/plot_probes.py ${PLOTS}/hydrostatic ${PLOTS}/floating -o ${PLOTS}/probes.png
 ${PY} ${S}/plot_diagnostics.py ${PLOTS}/floating ${PLOTS}/hydrostatic -o ${PLOTS}/diagnostics.png
+${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/flume_2d.yaml --out ${PLOTS}/flume_a --set spacing=0.02 --set time.end=0.02
+${PY} ${V}/run_case.py --ranks 1 --scene ${IN}/flume_2d.yaml --out ${PLOTS}/flume_b --set spacing=0.02 --set time.end=0.02 --set wave_makers.0.height=0.048
+${PY} ${S}/plot_flume.py ${PLOTS}/flume_a ${PLOTS}/flume_b -o ${PLOTS}/flume.png
 test -s ${PLOTS}/bodies.png && echo 'PASS bodies.png written' || { echo 'FAIL bodies.png missing or empty'; exit 1; }
 test -s ${PLOTS}/probes.png && echo 'PASS probes.png written' || { echo 'FAIL probes.png missing or empty'; exit 1; }
-test -s ${PLOTS}/diagnostics.png && echo 'PASS diagnostics.png written' || { echo 'FAIL diagnostics.png missing or empty'; exit 1; }")
+test -s ${PLOTS}/diagnostics.png && echo 'PASS diagnostics.png written' || { echo 'FAIL diagnostics.png missing or empty'; exit 1; }
+test -s ${PLOTS}/flume.png && echo 'PASS flume.png written' || { echo 'FAIL flume.png missing or empty'; exit 1; }")
 set_tests_properties(validation.plot_scripts PROPERTIES LABELS validation PROCESSORS 1
                      ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 300)
 
@@ -89,12 +93,14 @@ foreach(case dam_break floating hydrostatic)
                        ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 600)
 endforeach()
 
-# The piston wave maker's solitary wave in a short 2D flume (h = 0.2 m, H = 0.06 m, l0 = h/20).
-# Known defect: at this resolution the wave decays and slows down (crest -7 % at 2 m, celerity
-# -16 %); the test passes while the criteria fail and fails once they are met (docs/validation.md).
+# The piston wave maker's solitary wave in a short 2D flume at the paper's depth (h = 0.45 m,
+# H = 0.048 m, l0 = h/30). Known defect: the crest arrives within 5 % of H but the celerity and
+# the trailing elevation miss the issue's criteria (docs/validation.md, "Solitary wave"); the
+# test passes while some criterion fails, fails once all of them are met, and always requires
+# the run to complete.
 tsunagi_validation(solitary_wave_2d_known_defect 2 --scene ${IN}/solitary_wave_2d.yaml --out ${OUT}/solitary_wave_2d
-  --set time.end=3.4 -- ${V}/check_solitary.py {out} --height 0.06 --depth 0.2
-  --gauges gauge_2m:2.0,gauge_3m:3.0 --known-defect)
+  -- ${V}/check_solitary.py {out} --height 0.048 --depth 0.45
+  --gauges gauge_2m:2.0,gauge_4m:4.0 --known-defect)
 
 # The benchmark script works (a tiny run; speed is measured by scripts/bench, never by tests).
 add_test(NAME bench.quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench --quick --exe $<TARGET_FILE:tsunagi>

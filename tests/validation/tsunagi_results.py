@@ -278,3 +278,138 @@ def floating(outdir, tolerance=0.02, settle_from=1.5, fluid_density=1000.0):
     ]
     return {"error": abs(err), "signed_error": err, "tolerance": tolerance, "theory": theory, "simulated": sim,
             "density": rho_b, "report": report}
+
+
+def _fit_sech2(t, eta, t_guess, kappa_guess, halfwidth):
+    """Least-squares fit eta ~ A sech^2(kappa (t - tc)) to the record within one crest
+    half-width of the guess: a grid over tc and kappa, A linear. Returns (A, tc, kappa).
+    The fit averages the particle noise of the volume gauge (about 10 % of H at h/l0 = 30)
+    over the whole crest instead of taking one noisy sample as the crest."""
+    m = np.abs(t - t_guess) <= halfwidth
+    ts, es = t[m], eta[m]
+    best = (-1.0, t_guess, kappa_guess, np.inf)
+    for tc in np.linspace(t_guess - 0.3 * halfwidth, t_guess + 0.3 * halfwidth, 121):
+        for kap in np.linspace(0.5 * kappa_guess, 1.5 * kappa_guess, 101):
+            s = 1.0 / np.cosh(kap * (ts - tc)) ** 2
+            a = float(np.dot(s, es) / np.dot(s, s))
+            r = float(np.sum((es - a * s) ** 2))
+            if r < best[3]:
+                best = (a, tc, kap, r)
+    return best[:3]
+
+
+def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), ("gauge_4m", 4.0)), g=9.81,
+                  crest_tolerance=0.05, celerity_tolerance=0.03, trailing_tolerance=0.10):
+    """The wave of a piston wave maker at two wave gauges (issue #6's criteria):
+    crest height at the first gauge within 5 % of H; celerity between the gauges within 3 % of
+    sqrt(g (h + H)); trailing oscillation at the first gauge below 10 % of H.
+    Crest height and time come from a sech^2 fit over one theoretical half-width (the time
+    sech^2 takes to fall to 1/4) around the smoothed maximum; the trailing oscillation is the
+    largest |eta| of a 0.1 s moving average from two half-widths after the crest to the end
+    of the record. error = |crest - H| / H, the headline; all three are reported."""
+    H, h = height, depth
+    pr = read_csv(os.path.join(outdir, "probes.csv"))
+    t = pr["time"]
+    c = math.sqrt(g * (h + H))
+    k = math.sqrt(3 * H / (4 * h ** 3))
+    halfwidth = 1.32 / (k * c)  # s: sech^2 falls to 1/4 at k x = 1.32
+    dt = float(np.median(np.diff(t)))
+    n_avg = max(1, int(round(0.1 / dt)) | 1)
+    fits = []
+    for name, x in gauges:
+        eta = pr[name]
+        smooth = np.convolve(eta, np.ones(n_avg) / n_avg, mode="same")
+        i = int(np.argmax(smooth))
+        a, tc, kap = _fit_sech2(t, eta, t[i], k * c, halfwidth)
+        fits.append({"name": name, "x": x, "crest": a, "time": tc, "kappa": kap, "raw_max": float(eta.max()),
+                     "smooth": smooth})
+    f1, f2 = fits[0], fits[1]
+    celerity = (f2["x"] - f1["x"]) / (f2["time"] - f1["time"])
+    after = t > f1["time"] + 2 * halfwidth
+    tail = f1["smooth"][after][n_avg:-n_avg] if after.sum() > 3 * n_avg else np.array([])
+    trailing = float(np.max(np.abs(tail))) if tail.size else float("nan")
+    crest_err = (f1["crest"] - H) / H
+    cel_err = (celerity - c) / c
+    report = [(None, f"target H = {H} m on h = {h} m: c = sqrt(g (h + H)) = {c:.4f} m/s, half-width {halfwidth:.3f} s")]
+    for f in fits:
+        report.append((None, f"  {f['name']} (x = {f['x']} m): fitted crest {f['crest']:.5f} m "
+                             f"({100 * (f['crest'] - H) / H:+.1f} % of H) at t = {f['time']:.4f} s, width "
+                             f"{f['kappa'] / (k * c):.3f} of theory; largest sample {f['raw_max']:.5f} m"))
+    report.append((None, f"  celerity {celerity:.4f} m/s ({100 * cel_err:+.1f} %); trailing |eta| (0.1 s average) "
+                         f"max {trailing:.5f} m ({100 * trailing / H:.1f} % of H) over t > {f1['time'] + 2 * halfwidth:.2f} s"))
+    report += [(abs(crest_err) <= crest_tolerance, f"crest at the first gauge within {crest_tolerance:.0%} of H"),
+               (abs(cel_err) <= celerity_tolerance, f"celerity within {celerity_tolerance:.0%} of sqrt(g (h + H))"),
+               (trailing <= trailing_tolerance * H, f"trailing oscillation below {trailing_tolerance:.0%} of H"),
+               (summary(outdir)["status"] == "completed", "run completed")]
+    return {"error": abs(crest_err), "signed_error": crest_err, "tolerance": crest_tolerance,
+            "celerity_error": cel_err, "trailing": trailing / H, "crest": f1["crest"], "report": report}
+
+
+def _moving_average(t, v, window):
+    """Trailing average over `window` seconds (the paper's 0.05 s pressure averages)."""
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else window
+    n = max(1, int(round(window / dt)))
+    return np.convolve(v, np.ones(n) / n, mode="full")[: len(v)]
+
+
+def scene_value(outdir, pattern, default=float("nan")):
+    """A number from the scene text stored in the run's particle files (regex group 1)."""
+    import re
+    for _, f in particle_files(outdir)[:1]:
+        with h5py.File(f, "r") as h:
+            text = h.attrs["scene"]
+            text = text.decode() if isinstance(text, bytes) else str(text)
+            m = re.search(pattern, text)
+            if m:
+                return float(m.group(1))
+    return default
+
+
+def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81, window=0.05,
+                pressure="p_front", inundation="gauge_apron", body="structure"):
+    """Issue #6's load criteria over runs of the paper flume with different wave heights H:
+    the peak gauge pressure grows monotonically with H; the peak horizontal force on the
+    structure lies between the hydrostatic estimate and Asakura's. With eta the peak
+    inundation depth in front of the structure, h_b its height and B its width:
+      hydrostatic  F_h = rho g eta^2 B / 2               (eta <= h_b; rho g (eta h_b - h_b^2/2) B above)
+      Asakura      F_A = rho g (3 eta h_b - h_b^2 / 2) B (3 eta >= h_b; rho g (3 eta)^2 B / 2 below)
+    Pressure, force and inundation depth are all `window` (0.05 s) trailing averages, as the
+    paper reports its gauge pressure; B = 1 m in 2D (forces per metre), the slab width in 3D."""
+    rows = []
+    for outdir in outdirs:
+        s = summary(outdir)
+        H = scene_value(outdir, r"height:\s*([0-9.eE+-]+)")
+        pr = read_csv(os.path.join(outdir, "probes.csv"))
+        bd = read_csv(os.path.join(outdir, "bodies.csv"))
+        sel = np.array([b == body for b in bd["body"]])
+        tb, fx = bd["time"][sel], bd["fx"][sel]
+        B = width if width is not None else (1.0 if s.get("dimension") == 2 else float("nan"))
+        p_avg = _moving_average(pr["time"], pr[pressure], window)
+        eta_avg = _moving_average(pr["time"], pr[inundation], window)
+        f_avg = _moving_average(tb, fx, window)
+        eta = float(np.max(eta_avg))
+        hb = structure_height
+        f_h = rho * g * (0.5 * eta ** 2 if eta <= hb else eta * hb - 0.5 * hb ** 2) * B
+        f_a = rho * g * (3 * eta * hb - 0.5 * hb ** 2 if 3 * eta >= hb else 0.5 * (3 * eta) ** 2) * B
+        i = int(np.argmax(f_avg))
+        rows.append({"outdir": outdir, "H": H, "status": s.get("status"), "p_peak": float(np.max(p_avg)),
+                     "p_peak_time": float(pr["time"][int(np.argmax(p_avg))]), "eta": eta, "f_peak": float(f_avg[i]),
+                     "f_peak_time": float(tb[i]), "f_raw_peak": float(np.max(fx)), "f_hydrostatic": f_h,
+                     "f_asakura": f_a, "width": B, "particles": s.get("particles_start"), "wall": s.get("wall_time_s"),
+                     "ranks": s.get("ranks"), "spacing": s.get("spacing_m")})
+    rows.sort(key=lambda r: r["H"])
+    report = [(None, f"structure height h_b = {structure_height} m; {window} s averages of pressure, force and "
+                     f"inundation depth")]
+    for r in rows:
+        report.append((None, f"  H = {100 * r['H']:.1f} cm: peak pressure {r['p_peak']:.1f} Pa at {r['p_peak_time']:.2f} s; "
+                             f"inundation depth eta = {100 * r['eta']:.2f} cm; peak force {r['f_peak']:.2f} N/m at "
+                             f"{r['f_peak_time']:.2f} s (raw 1000 Hz peak {r['f_raw_peak']:.2f}); hydrostatic "
+                             f"{r['f_hydrostatic']:.2f}, Asakura {r['f_asakura']:.2f}"))
+    peaks = [r["p_peak"] for r in rows]
+    report.append((len(rows) >= 2 and all(b > a for a, b in zip(peaks, peaks[1:])),
+                   "peak gauge pressure grows monotonically with H"))
+    for r in rows:
+        report.append((r["f_hydrostatic"] <= r["f_peak"] <= r["f_asakura"],
+                       f"H = {100 * r['H']:.1f} cm: peak force between the hydrostatic and Asakura estimates"))
+        report.append((r["status"] == "completed", f"H = {100 * r['H']:.1f} cm: run completed"))
+    return {"rows": rows, "report": report}
