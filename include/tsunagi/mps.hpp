@@ -1,6 +1,7 @@
 #pragma once
 // MPS operators and kernels (method.md sections 1-2). Kernels loop over owned particles,
 // read ghosts through the neighbour list, and never communicate.
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -12,16 +13,32 @@ namespace tsunagi {
 
 /// Constants of the initial lattice: n0 (PND of an interior particle), lambda (Laplacian
 /// model constant, m^2) and N0 (its neighbour count), computed by summing over the lattice.
+/// The kernel of the particle number density that the PPE source and the compressibility
+/// diagnostics use. Singular: the paper's w = re/r - 1 (the operators always use it).
+/// Poly6: (1 - r^2/re^2)^3, whose lattice sum hardly depends on the arrangement, so a
+/// disordered fluid reaches n0 at nearly the lattice density (docs/numerics.md, "Dilation").
+enum class DensityKernel { Singular, Poly6 };
+
 struct MpsConstants {
   int dim = 3;
   double l0 = 0, re = 0;
-  double n0 = 0, lambda = 0;
+  double n0 = 0, lambda = 0;  // of w = re/r - 1: the operators' constants
   int N0 = 0;
+  DensityKernel densityKernel = DensityKernel::Singular;
+  double densityN0 = 0;       // lattice number density with densityKernel (= n0 when singular)
 };
-MpsConstants latticeConstants(int dim, double l0, double reRatio);
+MpsConstants latticeConstants(int dim, double l0, double reRatio, DensityKernel kernel = DensityKernel::Singular);
 
 /// w(r) = re/r - 1 for 0 < r < re, else 0.
 inline double weight(double r, double re) { return (r > 0 && r < re) ? re / r - 1.0 : 0.0; }
+
+/// The number-density kernel: w(r) or (1 - r^2/re^2)^3 (from r^2, for r < re; 0 at r = 0
+/// is never asked for, a particle is not its own neighbour).
+inline double densityWeight(double r2, double re, DensityKernel k) {
+  if (k == DensityKernel::Singular) return weight(std::sqrt(r2), re);
+  const double q = 1.0 - r2 / (re * re);
+  return q > 0 ? q * q * q : 0.0;
+}
 
 /// Dummy particles only fill the number density; every other kind carries a pressure.
 inline bool hasPressure(Kind k) { return k != Kind::Dummy; }

@@ -40,6 +40,7 @@ struct MpsSpec {
   double reRatio = 2.1;            // re / l0
   double surfaceThreshold = 0.8;   // free surface if N_i < threshold * N0
   double gamma = 0.05;             // PND-error weight in the PPE source (Tanaka & Masunaga)
+  bool poly6Density = false;       // number density with (1 - r^2/re^2)^3 instead of re/r - 1
   double compressibility = 1e-9;   // alpha [1/Pa]
   bool clampNegativePressure = true;
   Coupling coupling = Coupling::Pressure;

@@ -62,7 +62,8 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
   TSUNAGI_MPI(MPI_Comm_size(comm_, &size_));
   wallStart_ = wallNow();
   outDir_ = options_.outputDirectory.empty() ? scene_.output.directory : options_.outputDirectory;
-  c_ = latticeConstants(scene_.dimension, scene_.spacing, scene_.mps.reRatio);
+  c_ = latticeConstants(scene_.dimension, scene_.spacing, scene_.mps.reRatio,
+                        scene_.mps.poly6Density ? DensityKernel::Poly6 : DensityKernel::Singular);
   for (const auto& g : scene_.geometry) hasFluid_ |= g.type == GeometryType::FluidBox;
 
   GenerationReport report;

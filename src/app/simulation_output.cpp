@@ -84,7 +84,7 @@ void Simulation::computeDiagnostics() {
     sums[5] += 1;
     maxima[1] = std::max(maxima[1], norm(u));
     if (hasFluid_ && !p_.surface[i]) {
-      const double e = std::fabs(p_.numberDensity[i] - c_.n0) / c_.n0;
+      const double e = std::fabs(p_.numberDensity[i] - c_.densityN0) / c_.densityN0;
       sums[2] += e;
       sums[3] += 1;
       maxima[0] = std::max(maxima[0], e);

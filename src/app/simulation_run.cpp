@@ -54,7 +54,9 @@ void Simulation::printCheck() {
   std::cout << "scene " << scene_.file << " is valid";
   if (!scene_.title.empty()) std::cout << ": " << scene_.title;
   std::cout << "\n  dimension " << scene_.dimension << ", spacing l0 = " << scene_.spacing << " m, re = " << c_.re
-            << " m, n0 = " << c_.n0 << ", N0 = " << c_.N0 << ", lambda = " << c_.lambda << " m^2\n  particles:";
+            << " m, n0 = " << c_.n0 << ", N0 = " << c_.N0 << ", lambda = " << c_.lambda << " m^2";
+  if (c_.densityKernel == DensityKernel::Poly6) std::cout << ", number density (poly6) n0 = " << c_.densityN0;
+  std::cout << "\n  particles:";
   static const char* names[] = {"fluid", "wall", "dummy", "rigid"};
   for (int k = 0; k < 4; ++k) std::cout << " " << names[k] << " " << initialCounts_[k];
   std::cout << " (total " << initialTotal_ << ")\n";

@@ -127,6 +127,10 @@ SceneSpec parseScene(const Config& c) {
     if (!(p.surfaceThreshold > 0 && p.surfaceThreshold < 1)) m.fail("surface_threshold", "must lie in (0, 1)");
     p.gamma = m.get<double>("pnd_weight", p.gamma);
     if (p.gamma < 0 || p.gamma > 1) m.fail("pnd_weight", "must lie in [0, 1]");
+    const auto kernel = m.get<std::string>("density_kernel", p.poly6Density ? "poly6" : "singular");
+    if (kernel == "singular") p.poly6Density = false;
+    else if (kernel == "poly6") p.poly6Density = true;
+    else m.fail("density_kernel", "must be 'singular' (re/r - 1, the paper's) or 'poly6' ((1 - r^2/re^2)^3); got '" + kernel + "'");
     p.compressibility = nonNegative(m, "compressibility", m.get<double>("compressibility", p.compressibility));
     p.clampNegativePressure = m.get<bool>("clamp_negative_pressure", p.clampNegativePressure);
     const auto coupling = m.get<std::string>("coupling", "pressure");

@@ -5,13 +5,14 @@
 
 namespace tsunagi {
 
-MpsConstants latticeConstants(int dim, double l0, double reRatio) {
+MpsConstants latticeConstants(int dim, double l0, double reRatio, DensityKernel kernel) {
   MpsConstants c;
   c.dim = dim;
   c.l0 = l0;
   c.re = reRatio * l0;
+  c.densityKernel = kernel;
   const int range = static_cast<int>(std::ceil(reRatio));
-  double sumW = 0, sumR2W = 0;
+  double sumW = 0, sumR2W = 0, sumDensity = 0;
   int count = 0;
   for (int i = -range; i <= range; ++i)
     for (int j = (dim == 3 ? -range : 0); j <= (dim == 3 ? range : 0); ++j)
@@ -20,11 +21,13 @@ MpsConstants latticeConstants(int dim, double l0, double reRatio) {
         const double r = l0 * std::sqrt(double(i * i + j * j + k * k));
         const double w = weight(r, c.re);
         if (w <= 0) continue;
+        sumDensity += densityWeight(r * r, c.re, kernel);
         sumW += w;
         sumR2W += r * r * w;
         ++count;
       }
   c.n0 = sumW;
+  c.densityN0 = kernel == DensityKernel::Singular ? sumW : sumDensity;
   c.lambda = sumR2W / sumW;
   c.N0 = count;
   return c;
@@ -40,7 +43,7 @@ void numberDensity(Particles& p, const NeighbourList& nl, const MpsConstants& c,
     for (const std::uint32_t j : nl.of(i)) {
       const double r2 = norm2(p.position[j] - p.position[i]);
       if (r2 >= re2) continue;
-      n += weight(std::sqrt(r2), c.re);
+      n += densityWeight(r2, c.re, c.densityKernel);
       ++count;
     }
     p.numberDensity[i] = n;
@@ -141,7 +144,7 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
   }
   row.diagonal = diag;
   const double div = velocityDivergence(p, nl, c, i);
-  const double pndError = (p.numberDensity[i] - c.n0) / c.n0;
+  const double pndError = (p.numberDensity[i] - c.densityN0) / c.densityN0;
   const double source = (1.0 - pp.gamma) * pp.density / pp.dt * div -
                         pp.gamma * pp.density / (pp.dt * pp.dt) * pndError;
   row.rhs = -source;

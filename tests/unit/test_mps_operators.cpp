@@ -150,6 +150,55 @@ TEST_P(PerfectLattice, NumberDensityOfInteriorParticle) {
   EXPECT_LT(b.p.numberDensity[0], b.c.n0);
 }
 
+TEST_P(PerfectLattice, Poly6NumberDensityMatchesItsLatticeSum) {
+  // The poly6 kernel's lattice constant: an independent sum of (1 - r^2/re^2)^3 over the
+  // same offsets, and the interior particle of the block reproduces it (rounding only).
+  Block b = makeBlock(GetParam());
+  b.c = latticeConstants(b.dim, b.l0, kReRatio, DensityKernel::Poly6);
+  double sum = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j)
+      for (int k = -3; k <= 3; ++k) {
+        if ((b.dim == 2 && j != 0) || (i == 0 && j == 0 && k == 0)) continue;
+        const double q = 1.0 - (i * i + j * j + k * k) / (kReRatio * kReRatio);
+        if (q > 0) sum += q * q * q;
+      }
+  EXPECT_NEAR(b.c.densityN0, sum, 1e-12 * sum);
+  EXPECT_NEAR(b.c.n0, latticeConstants(b.dim, b.l0, kReRatio).n0, 1e-15);  // operators unchanged
+  std::vector<std::int32_t> count;
+  numberDensity(b.p, b.nl, b.c, count);
+  EXPECT_NEAR(b.p.numberDensity[b.centre], b.c.densityN0, 1e-12 * sum);
+}
+
+TEST(NumberDensityKernel, Poly6IsMuchLessBiasedByDisorder) {
+  // Why the poly6 option exists: random displacements of 0.1 l0 raise the mean number
+  // density of the singular kernel re/r - 1 by about 3 % (it is convex and unbounded at
+  // r -> 0), so a disordered fluid must dilate to get back to n0. Poly6's rise is several
+  // times smaller (measured: 2D, 0.1 l0: singular +3.1 %, poly6 +0.45 %). The bound asks for
+  // at least a factor 3, well inside the measured factor 7 for this seed-independent mean.
+  const int n[3] = {41, 1, 41};
+  const double l0 = 0.01;
+  std::mt19937 gen(42);
+  std::normal_distribution<double> noise(0.0, 0.1 * l0);
+  double rise[2];
+  for (const DensityKernel k : {DensityKernel::Singular, DensityKernel::Poly6}) {
+    Particles p = latticeBlock(2, n, l0, Vec3{});
+    for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += Vec3{noise(gen), 0.0, noise(gen)};
+    const MpsConstants c = latticeConstants(2, l0, kReRatio, k);
+    NeighbourList nl;
+    nl.build(p, c.re, 2);
+    std::vector<std::int32_t> count;
+    numberDensity(p, nl, c, count);
+    double sum = 0;
+    int m = 0;
+    for (int i = 5; i < n[0] - 5; ++i)
+      for (int kk = 5; kk < n[2] - 5; ++kk, ++m) sum += p.numberDensity[indexOf(2, n, i, 0, kk)];
+    rise[k == DensityKernel::Poly6] = sum / m / c.densityN0 - 1.0;
+  }
+  EXPECT_GT(rise[0], 0.015);
+  EXPECT_LT(rise[1], rise[0] / 3.0);
+}
+
 TEST_P(PerfectLattice, GradientOfLinearFieldIsExact) {
   // P = P0 + a.x. Stabilised gradient: (d/n0) sum (P_j - Phat_i) r w / r^2. Subtracting
   // Phat_i adds (P_i - Phat_i) sum r w / r^2, which vanishes on a symmetric shell, so the
