@@ -30,3 +30,6 @@ probes:
   - {name: gauge_wall, type: wave_gauge, x: 13.9, still_level: 0.45}
   - {name: gauge_apron, type: wave_gauge, x: 14.45, bed: 0.46, still_level: 0.46}   # inundation depth 5 cm in front of the structure
 output: {directory: out/flume_2d}
+# Hour-long runs: a checkpoint every 20 min of wall time (the last two kept); resume a stopped
+# run with --restart latest.
+checkpoint: {every_wall_seconds: 1200, keep: 2}

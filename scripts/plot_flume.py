@@ -58,11 +58,11 @@ def main(argv=None):
     unit = "N/m" if rows and rows[0]["width"] == 1.0 else "N"
     ax_f.set(xlabel="t [s]", ylabel=f"force F_x [{unit}]", title="horizontal force on the structure (0.05 s avg.)")
     Hs = [100 * r["H"] for r in rows]
-    ax_ph.plot(Hs, [r["p_peak"] for r in rows], "o-")
+    ax_ph.plot(Hs, [r["p_peak"] for r in rows], "o-", label="tsunagi, peak of the 0.05 s average")
     ax_ph.set(xlabel="incident wave height H [cm]", ylabel="peak pressure [Pa]",
               title="peak gauge pressure against H (paper Fig. 9)")
     ax_fh.plot(Hs, [r["f_peak"] for r in rows], "o-", label="tsunagi, peak")
-    ax_fh.plot(Hs, [r["f_hydrostatic"] for r in rows], "v--", label="hydrostatic rho g eta^2 B / 2")
+    ax_fh.plot(Hs, [r["f_hydrostatic"] for r in rows], "v--", label="hydrostatic over h_b: rho g eta^2 B / 2 (eta < h_b), rho g (eta h_b - h_b^2/2) B")
     ax_fh.plot(Hs, [r["f_asakura"] for r in rows], "^--", label="Asakura rho g (3 eta h_b - h_b^2/2) B")
     ax_fh.set(xlabel="incident wave height H [cm]", ylabel=f"peak force [{unit}]",
               title="peak force against H, eta = simulated inundation depth")

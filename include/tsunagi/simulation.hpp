@@ -160,6 +160,7 @@ class Simulation {
   double particleSteps_ = 0;
   long checkpointIndex_ = 0;
   double lastCheckpointWall_ = 0;
+  long lastCheckpointStep_ = -1;  // the step of the last checkpoint written
   std::vector<std::string> checkpoints_;
 };
 

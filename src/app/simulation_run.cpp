@@ -172,6 +172,10 @@ int Simulation::run() {
       maybeCheckpoint(false);
     }
     writeOutputs(true);
+    // A finished run that checkpoints leaves its final state too: it can be extended with
+    // --restart latest --set time.end=... (docs/scene.md, checkpoint).
+    const auto& ck = scene_.checkpoint;
+    if ((ck.everySteps > 0 || ck.everyWallSeconds > 0) && lastCheckpointStep_ != step_) writeCheckpoint();
     printProgress(true);
   } catch (const BreakdownError& e) {
     status = e.why() == Breakdown::Interrupted ? "interrupted" : "failed";
@@ -218,7 +222,6 @@ void Simulation::maybeCheckpoint(bool force) {
   }
   if (!due) return;
   writeCheckpoint();
-  lastCheckpointWall_ = MPI_Wtime();
 }
 
 void Simulation::writeCheckpoint() {
@@ -277,6 +280,8 @@ void Simulation::writeCheckpoint() {
   writeParticleFile(comm_, path, n, fields, attrs, arrays);
   forceRebuild_ = true;  // the straight run rebuilds here as a restarted one will: bit-identical continuation
   checkpoints_.push_back(path);
+  lastCheckpointStep_ = step_;
+  lastCheckpointWall_ = MPI_Wtime();
   if (rank_ == 0) {
     while (static_cast<int>(checkpoints_.size()) > scene_.checkpoint.keep) {
       std::remove(checkpoints_.front().c_str());

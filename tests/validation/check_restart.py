@@ -89,6 +89,16 @@ ok = True
 straight = os.path.join(work, "straight")
 r = tsunagi(straight)
 ok &= tr.check(r.returncode == 0, f"straight run completed (exit {r.returncode})")
+# A finished run that checkpoints leaves its final state: extend it by 0.05 s.
+extended = os.path.join(work, "extended")
+shutil.copytree(straight, extended)
+last = sorted(glob.glob(os.path.join(extended, "checkpoint_*.h5")))
+ok &= tr.check(bool(last) and last[-1].endswith(f"checkpoint_{tr.summary(straight)['steps']:09d}.h5"),
+               f"the finished run's last checkpoint is its final step ({os.path.basename(last[-1]) if last else 'none'})")
+r = tsunagi(extended, extra=["--restart", "latest", "--set", "time.end=0.35"])
+ok &= tr.check(r.returncode == 0 and abs(tr.summary(extended)["simulated_time"] - 0.35) < 1e-9,
+               f"--restart latest --set time.end=0.35 extends it (exit {r.returncode}, "
+               f"t = {tr.summary(extended).get('simulated_time')} s)")
 killed = os.path.join(work, "killed")
 proc = tsunagi(killed, background=True)
 found = wait_for(os.path.join(killed, "checkpoint_*.h5"), proc)
