@@ -6,7 +6,7 @@
 # one 0.1 m before the seawall and one on the apron 5 cm in front of the structure (the
 # inundation depth).
 # Waves: H = 0.030 (here), 0.039, 0.048 m with --set wave_makers.0.height=0.039.
-# The paper used l0 = 0.01 m (about 70,000 particles in 2D, several hours on 2 cores); coarser
+# The paper used l0 = 0.01 m (70,000 particles in 2D, 70-85 min per wave on one core); coarser
 # for quick studies with --set spacing=0.02. Loads: bodies.csv (force and moment on the
 # structure, 1000 Hz), probes.csv (gauge pressure, wave gauges).
 title: solitary wave on a seawall (paper flume, 2D)
