@@ -46,11 +46,11 @@ def main(argv=None):
             if name in pr:
                 ax_g.plot(t, 100 * pr[name], style, lw=0.8, label=f"{label}, {name}")
         if "gauge_apron" in pr:
-            ax_a.plot(t, 100 * tr._moving_average(t, pr["gauge_apron"], 0.05), label=label)
-        line, = ax_p.plot(t, tr._moving_average(t, pr["p_front"], 0.05), label=label)
+            ax_a.plot(t, 100 * tr.moving_average(t, pr["gauge_apron"], 0.05), label=label)
+        line, = ax_p.plot(t, tr.moving_average(t, pr["p_front"], 0.05), label=label)
         bd = tr.read_csv(os.path.join(r["outdir"], "bodies.csv"))
         sel = np.array([b == "structure" for b in bd["body"]])
-        ax_f.plot(bd["time"][sel], tr._moving_average(bd["time"][sel], bd["fx"][sel], 0.05), color=line.get_color(),
+        ax_f.plot(bd["time"][sel], tr.moving_average(bd["time"][sel], bd["fx"][sel], 0.05), color=line.get_color(),
                   label=label)
     ax_g.set(xlabel="t [s]", ylabel="surface elevation [cm]", title="wave gauges in the flume")
     ax_a.set(xlabel="t [s]", ylabel="depth [cm]", title="inundation depth 5 cm in front of the structure (0.05 s avg.)")

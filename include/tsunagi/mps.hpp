@@ -11,14 +11,14 @@
 
 namespace tsunagi {
 
-/// Constants of the initial lattice: n0 (PND of an interior particle), lambda (Laplacian
-/// model constant, m^2) and N0 (its neighbour count), computed by summing over the lattice.
 /// The kernel of the particle number density that the PPE source and the compressibility
 /// diagnostics use. Singular: the paper's w = re/r - 1 (the operators always use it).
 /// Poly6: (1 - r^2/re^2)^3, whose lattice sum hardly depends on the arrangement, so a
 /// disordered fluid reaches n0 at nearly the lattice density (docs/numerics.md, "Dilation").
 enum class DensityKernel { Singular, Poly6 };
 
+/// Constants of the initial lattice: n0 (PND of an interior particle), lambda (Laplacian
+/// model constant, m^2) and N0 (its neighbour count), computed by summing over the lattice.
 struct MpsConstants {
   int dim = 3;
   double l0 = 0, re = 0;

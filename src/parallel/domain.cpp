@@ -6,6 +6,13 @@
 #include "tsunagi/mpi_check.hpp"
 
 namespace tsunagi {
+namespace {
+// Work per particle for the partition and its imbalance: dummies only enter the neighbour
+// search and the number density, the others also the PPE (most of a step's time), so a dummy
+// counts a quarter (docs/performance.md: with equal weights the busier rank did 1.4x the mean
+// matrix work).
+int workWeight(Kind k) { return k == Kind::Dummy ? 1 : 4; }
+}  // namespace
 
 Domain::Domain(MPI_Comm comm, const Box& box, std::array<bool, 3> periodic, int dimension, double re,
                double skin, double imbalanceLimit)
@@ -24,12 +31,9 @@ void Domain::distribute(Particles& p) {
 
 void Domain::repartition(Particles& p) {
   std::vector<std::int64_t> weights(static_cast<std::size_t>(dec_.numBlocks()), 0);
-  // Work per particle: dummies only enter the neighbour search and the number density, the
-  // others also the PPE (most of a step's time), so a dummy counts a quarter (docs/performance.md:
-  // with equal weights the busier rank did 1.4x the mean matrix work).
   for (std::size_t i = 0; i < p.numOwned; ++i)
     if (dec_.grid().inside(p.position[i]))
-      weights[static_cast<std::size_t>(dec_.blockOf(dec_.grid().wrap(p.position[i])))] += p.kind[i] == Kind::Dummy ? 1 : 4;
+      weights[static_cast<std::size_t>(dec_.blockOf(dec_.grid().wrap(p.position[i])))] += workWeight(p.kind[i]);
   TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, weights.data(), static_cast<int>(weights.size()), MPI_INT64_T, MPI_SUM, comm_));
   dec_.partition(comm_, weights);
   ++stats_.repartitions;
@@ -42,10 +46,10 @@ void Domain::rebuild(Particles& p) {
   stats_.removedFluid += removed[0];
   stats_.removedOther += removed[1];
 
-  // Imbalance of the work the partition balances (dummies count a quarter, see repartition()).
+  // Imbalance of the work the partition balances (workWeight).
   auto load = [&p] {
     long long w = 0;
-    for (std::size_t i = 0; i < p.numOwned; ++i) w += p.kind[i] == Kind::Dummy ? 1 : 4;
+    for (std::size_t i = 0; i < p.numOwned; ++i) w += workWeight(p.kind[i]);
     return w;
   };
   long long owned = static_cast<long long>(p.numOwned), total = 0, mine = load(), maxLoad = 0, sumLoad = 0;

@@ -280,6 +280,16 @@ def floating(outdir, tolerance=0.02, settle_from=1.5, fluid_density=1000.0):
             "density": rho_b, "report": report}
 
 
+def moving_average(t, v, window, centred=False):
+    """Average over `window` seconds of a uniformly sampled record: trailing (the paper's
+    0.05 s pressure averages), or centred over an odd number of samples (to locate a crest)."""
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else window
+    n = max(1, int(round(window / dt)))
+    if centred:
+        return np.convolve(v, np.ones(n | 1) / (n | 1), mode="same")
+    return np.convolve(v, np.ones(n) / n, mode="full")[: len(v)]
+
+
 def _fit_sech2(t, eta, t_guess, kappa_guess, halfwidth):
     """Least-squares fit eta ~ A sech^2(kappa (t - tc)) to the record within one crest
     half-width of the guess: a grid over tc and kappa, A linear. Returns (A, tc, kappa).
@@ -313,12 +323,11 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
     c = math.sqrt(g * (h + H))
     k = math.sqrt(3 * H / (4 * h ** 3))
     halfwidth = 1.32 / (k * c)  # s: sech^2 falls to 1/4 at k x = 1.32
-    dt = float(np.median(np.diff(t)))
-    n_avg = max(1, int(round(0.1 / dt)) | 1)
+    n_avg = max(1, int(round(0.1 / float(np.median(np.diff(t)))))) | 1
     fits = []
     for name, x in gauges:
         eta = pr[name]
-        smooth = np.convolve(eta, np.ones(n_avg) / n_avg, mode="same")
+        smooth = moving_average(t, eta, 0.1, centred=True)
         i = int(np.argmax(smooth))
         a, tc, kap = _fit_sech2(t, eta, t[i], k * c, halfwidth)
         fits.append({"name": name, "x": x, "crest": a, "time": tc, "kappa": kap, "raw_max": float(eta.max()),
@@ -343,13 +352,6 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
                (summary(outdir)["status"] == "completed", "run completed")]
     return {"error": abs(crest_err), "signed_error": crest_err, "tolerance": crest_tolerance,
             "celerity_error": cel_err, "trailing": trailing / H, "crest": f1["crest"], "report": report}
-
-
-def _moving_average(t, v, window):
-    """Trailing average over `window` seconds (the paper's 0.05 s pressure averages)."""
-    dt = float(np.median(np.diff(t))) if len(t) > 1 else window
-    n = max(1, int(round(window / dt)))
-    return np.convolve(v, np.ones(n) / n, mode="full")[: len(v)]
 
 
 def scene_value(outdir, pattern, default=float("nan")):
@@ -384,9 +386,9 @@ def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81,
         sel = np.array([b == body for b in bd["body"]])
         tb, fx = bd["time"][sel], bd["fx"][sel]
         B = width if width is not None else (1.0 if s.get("dimension") == 2 else float("nan"))
-        p_avg = _moving_average(pr["time"], pr[pressure], window)
-        eta_avg = _moving_average(pr["time"], pr[inundation], window)
-        f_avg = _moving_average(tb, fx, window)
+        p_avg = moving_average(pr["time"], pr[pressure], window)
+        eta_avg = moving_average(pr["time"], pr[inundation], window)
+        f_avg = moving_average(tb, fx, window)
         eta = float(np.max(eta_avg))
         hb = structure_height
         f_h = rho * g * (0.5 * eta ** 2 if eta <= hb else eta * hb - 0.5 * hb ** 2) * B
