@@ -83,8 +83,19 @@ struct PpeParameters {
 void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
             const PpeParameters& pp, std::size_t i, PpeRow& row);
 
+/// First-order gradient correction (Randles & Libersky; in MPS Khayyer & Gotoh 2011): the
+/// matrix C_i = (sum_j w r_ij r_ij^T / r^2)^-1 that replaces d/n0 in the gradient, so that
+/// C_i sum_j (phi_j - phi_i) r_ij w / r^2 is exact for a linear phi on any arrangement (on the
+/// lattice C_i = (d/n0) I). Where the stencil is one-sided (det C_i^-1 below half its lattice
+/// value: the free surface, spray) it falls back to (d/n0) I. In 2D (the x-z plane) the y row
+/// is the lattice's. Writes the 3x3 matrix row-major into out[9].
+void gradientCorrection(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i,
+                        double out[9]);
+
 /// Pressure correction of owned fluid particles: u += -(dt/rho) grad P, x += dt * that.
-void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt);
+/// corrected: the gradient uses gradientCorrection (mps.gradient_correction) instead of d/n0.
+void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt,
+                  bool corrected = false);
 
 /// Collision model: owned fluid particles closer than `distance` to another fluid particle,
 /// or than `wallDistance` to a wall, dummy or body particle, and approaching it exchange
@@ -92,6 +103,18 @@ void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, 
 /// collisions. Velocities of owned particles change; positions move by the change times dt.
 std::size_t collide(Particles& p, const NeighbourList& nl, double distance, double wallDistance,
                     double restitution, double dt);
+
+/// Particle shifting (Lind et al. 2012; the velocity-scaled form of Skillen et al. 2013 and
+/// Khayyer et al. 2017): owned fluid particles move down the gradient of the particle
+/// concentration, dr_i = -A re |u_i| dt <grad C>_i with <grad C>_i = (d/n0) sum_j r_ij w / r^2
+/// over every neighbour (walls, dummies and bodies too, so fluid keeps l0 from them). On the
+/// free surface and next to it (a fluid neighbour on the surface) only the part tangential
+/// to the surface is kept, n = -grad C / |grad C|, so the surface does not diffuse outwards.
+/// A shift is capped at maxShift (m). Reads ghost positions and surface flags; all shifts are
+/// computed before any is applied, so the result does not depend on the order or the ranks.
+/// Returns the largest shift applied (m). docs/numerics.md, "Particle shifting and the corrected gradient".
+double shiftParticles(Particles& p, const NeighbourList& nl, const MpsConstants& c, double coefficient,
+                      double dt, double maxShift);
 
 }  // namespace tsunagi
 
@@ -118,9 +141,10 @@ ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec
 
 /// Wave gauge: the water column at a vertical line from the fluid volume around it,
 ///   depth = sum_i V tent(x_i - x_g) tent(y_i - y_g) (3D),  tent(s) = max(0, 1 - |s|/w) / w,
-/// with V = l0^d and w = 2 l0: a smooth, sub-particle measure of the local water depth (a
-/// particle crossing the line changes it gradually). Sums over owned fluid particles; the
-/// caller reduces over ranks.
-double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line);
+/// with V = l0^d and w = halfWidth (2 l0 when 0): a smooth, sub-particle measure of the local
+/// water depth (a particle crossing the line changes it gradually); a wider w averages out
+/// the particle-scale surface noise of waves much longer than w. Sums over owned fluid
+/// particles; the caller reduces over ranks.
+double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line, double halfWidth = 0);
 
 }  // namespace tsunagi

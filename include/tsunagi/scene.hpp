@@ -50,6 +50,8 @@ struct MpsSpec {
   double wallCollisionDistance = 0.75;  // fluid-wall/body pairs: a particle between two wall
                                         // particles (0.5 l0 from each) must still collide
   double collisionRestitution = 0.2;
+  bool gradientCorrection = false; // first-order corrected pressure gradient of the fluid
+  double shifting = 0;             // A of the particle shifting, dr = -A re |u| dt grad C; 0: off
   double skin = 0.3;               // neighbour-list skin / l0
   double repartitionImbalance = 1.25;  // repartition when max/mean owned exceeds this
 };
@@ -118,6 +120,7 @@ struct ProbeSpec {
   double window = 0;  // s, moving-average window of a pressure probe (0: instantaneous)
   double bed = 0;         // m, gauges: z of the bed under the gauge
   double stillLevel = 0;  // m, gauges report bed + water depth - stillLevel
+  double halfWidth = 0;   // m, gauges: half-width of the tent kernel (0: 2 l0)
 };
 
 struct OutputSpec {

@@ -82,6 +82,7 @@ class Simulation {
   void bodyForces();
   void paddleWork(double dt);
   void correct(double dt);
+  void shift(double dt);  // particle shifting, when the scene asks for it
   void integrateBodies(double dt);
   void sampleProbes(double dt);
   void checkHealth();

@@ -206,6 +206,7 @@ void Simulation::advance() {
     if (!bodies_.empty()) bodyForces();
     if (!paddles_.empty()) paddleWork(dt);
     correct(dt);
+    if (scene_.mps.shifting > 0) shift(dt);
   }
   if (!bodies_.empty()) integrateBodies(dt);
   t_ += dt;
@@ -326,10 +327,19 @@ void Simulation::paddleWork(double dt) {
 
 void Simulation::correct(double dt) {
   StageScope s(clock_, Stage::Correct);
-  correctFluid(p_, domain_->neighbours(), c_, scene_.fluid.density, dt);
+  correctFluid(p_, domain_->neighbours(), c_, scene_.fluid.density, dt, scene_.mps.gradientCorrection);
   if (scene_.mps.collision)
     collide(p_, domain_->neighbours(), scene_.mps.collisionDistance * scene_.spacing,
             scene_.mps.wallCollisionDistance * scene_.spacing, scene_.mps.collisionRestitution, dt);
+}
+
+void Simulation::shift(double dt) {
+  {  // the shift reads the neighbours at their corrected positions, and their surface flags
+    StageScope s(clock_, Stage::Neighbours);
+    domain_->forward(p_, kPosition | kSurface);
+  }
+  StageScope s(clock_, Stage::Correct);
+  shiftParticles(p_, domain_->neighbours(), c_, scene_.mps.shifting, dt, 0.1 * scene_.spacing);
 }
 
 void Simulation::integrateBodies(double dt) {
@@ -378,7 +388,7 @@ void Simulation::sampleProbes(double dt) {
       sums[2 * k] = ps.weightedPressure;
       sums[2 * k + 1] = ps.weight;
     } else {
-      depths[k] = gaugeColumnDepth(p_, c_, pr.position);
+      depths[k] = gaugeColumnDepth(p_, c_, pr.position, pr.halfWidth);
     }
   }
   TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, comm_));

@@ -145,6 +145,9 @@ SceneSpec parseScene(const Config& c) {
     if (p.wallCollisionDistance >= 1.0) m.fail("wall_collision_distance", "must be below 1 (a fraction of l0)");
     p.collisionRestitution = nonNegative(m, "collision_restitution", m.get<double>("collision_restitution", p.collisionRestitution));
     if (p.collisionRestitution > 1.0) m.fail("collision_restitution", "must lie in [0, 1]");
+    p.gradientCorrection = m.get<bool>("gradient_correction", p.gradientCorrection);
+    p.shifting = nonNegative(m, "shifting", m.get<double>("shifting", p.shifting));
+    if (p.shifting > 10.0) m.fail("shifting", "must not exceed 10 (A of dr = -A re |u| dt grad C; 1-3 is usual)");
     p.skin = nonNegative(m, "skin", m.get<double>("skin", p.skin));
     p.repartitionImbalance = m.get<double>("repartition_imbalance", p.repartitionImbalance);
     if (p.repartitionImbalance <= 1.0) m.fail("repartition_imbalance", "must exceed 1");
@@ -304,6 +307,10 @@ SceneSpec parseScene(const Config& c) {
       ps.position.y = dim == 3 ? p.get<double>("y", 0.0) : 0.0;
       ps.bed = p.get<double>("bed", 0.0);
       ps.stillLevel = p.get<double>("still_level", 0.0);
+      if (p.has("width")) {
+        ps.halfWidth = positive(p, "width", p.get<double>("width", 0.0));
+        if (ps.halfWidth < s.spacing) p.fail("width", "must be at least the particle spacing l0 (" + std::to_string(s.spacing) + " m); narrower gauges only see particle noise");
+      }
     } else {
       p.fail("type", "must be 'pressure' or 'wave_gauge'; got '" + type + "'");
     }

@@ -150,12 +150,59 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
   row.rhs = -source;
 }
 
-void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt) {
+static double kGradientCorrectionMinDet = 0.2;
+
+void gradientCorrection(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i,
+                        double out[9]) {
+  const double re2 = c.re * c.re;
+  double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (const std::uint32_t j : nl.of(i)) {
+    const Vec3 rij = p.position[j] - p.position[i];
+    const double r2 = norm2(rij);
+    if (r2 >= re2 || r2 <= 0) continue;
+    const double f = weight(std::sqrt(r2), c.re) / r2;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) m[a][b] += rij[a] * rij[b] * f;
+  }
+  const double lattice = c.n0 / c.dim;  // m on the lattice is lattice * I
+  if (c.dim == 2) m[1][1] = lattice;
+  const double cof00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  const double cof01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+  const double cof02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+  const double det = m[0][0] * cof00 + m[0][1] * cof01 + m[0][2] * cof02;
+  if (!(det > kGradientCorrectionMinDet * lattice * lattice * lattice)) {
+    for (int k = 0; k < 9; ++k) out[k] = (k % 4 == 0) ? 1.0 / lattice : 0.0;
+    return;
+  }
+  const double inv = 1.0 / det;
+  out[0] = cof00 * inv;
+  out[1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv;
+  out[2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv;
+  out[3] = cof01 * inv;
+  out[4] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * inv;
+  out[5] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * inv;
+  out[6] = cof02 * inv;
+  out[7] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * inv;
+  out[8] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * inv;
+}
+
+void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt,
+                  bool corrected) {
   // Gradients first for all, then the update: the gradient must see the uncorrected state.
   static thread_local std::vector<Vec3> du;
   du.assign(p.numOwned, Vec3{});
-  for (std::size_t i = 0; i < p.numOwned; ++i)
-    if (p.kind[i] == Kind::Fluid) du[i] = pressureGradient(p, nl, c, i) * (-dt / density);
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    Vec3 grad = pressureGradient(p, nl, c, i);
+    if (corrected) {
+      double m[9];
+      gradientCorrection(p, nl, c, i, m);
+      const Vec3 sum = grad * (c.n0 / c.dim);  // undo d/n0, apply C_i
+      grad = Vec3{m[0] * sum.x + m[1] * sum.y + m[2] * sum.z, m[3] * sum.x + m[4] * sum.y + m[5] * sum.z,
+                  m[6] * sum.x + m[7] * sum.y + m[8] * sum.z};
+    }
+    du[i] = grad * (-dt / density);
+  }
   for (std::size_t i = 0; i < p.numOwned; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     p.velocity[i] += du[i];
@@ -189,6 +236,40 @@ std::size_t collide(Particles& p, const NeighbourList& nl, double distance, doub
     p.position[i] += dv[i] * dt;
   }
   return collisions;
+}
+
+double shiftParticles(Particles& p, const NeighbourList& nl, const MpsConstants& c, double coefficient,
+                      double dt, double maxShift) {
+  static thread_local std::vector<Vec3> shift;
+  shift.assign(p.numOwned, Vec3{});
+  const double re2 = c.re * c.re;
+  double largest = 0;
+  for (std::size_t i = 0; i < p.numOwned; ++i) {
+    if (p.kind[i] != Kind::Fluid) continue;
+    Vec3 gradC;
+    bool nearSurface = p.surface[i] != 0;
+    for (const std::uint32_t j : nl.of(i)) {
+      const Vec3 rij = p.position[j] - p.position[i];
+      const double r2 = norm2(rij);
+      if (r2 >= re2 || r2 <= 0) continue;
+      gradC += rij * (weight(std::sqrt(r2), c.re) / r2);
+      if (p.kind[j] == Kind::Fluid && p.surface[j]) nearSurface = true;
+    }
+    gradC = gradC * (c.dim / c.n0);
+    Vec3 dr = gradC * (-coefficient * c.re * norm(p.velocity[i]) * dt);
+    if (nearSurface) {
+      const double g = norm(gradC);
+      if (g <= 0) continue;
+      const Vec3 n = gradC * (1.0 / g);
+      dr -= n * dot(dr, n);
+    }
+    const double len = norm(dr);
+    if (len > maxShift) dr = dr * (maxShift / len);
+    shift[i] = dr;
+    largest = std::max(largest, std::min(len, maxShift));
+  }
+  for (std::size_t i = 0; i < p.numOwned; ++i) p.position[i] += shift[i];
+  return largest;
 }
 
 }  // namespace tsunagi
@@ -231,8 +312,8 @@ ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec
   return s;
 }
 
-double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line) {
-  const double w = 2.0 * c.l0;
+double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line, double halfWidth) {
+  const double w = halfWidth > 0 ? halfWidth : 2.0 * c.l0;
   const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
   double depth = 0;
   for (std::size_t i = 0; i < p.numOwned; ++i) {

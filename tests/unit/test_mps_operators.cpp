@@ -620,3 +620,167 @@ INSTANTIATE_TEST_SUITE_P(Dim, InteractionForce, ::testing::Values(2, 3),
                          dimName);
 
 }  // namespace
+
+// ---- particle shifting ----------------------------------------------------------------------
+
+namespace {
+// An 11 x 11 square lattice (2D, x-z plane), every particle moving at 1 m/s along x.
+Particles movingSquare(double l0, int n[3]) {
+  n[0] = 11; n[1] = 1; n[2] = 11;
+  Particles p = latticeBlock(2, n, l0, Vec3{0, 0, 0});
+  for (auto& v : p.velocity) v = Vec3{1.0, 0, 0};
+  return p;
+}
+}  // namespace
+
+TEST(ParticleShifting, DisplacedParticleMovesBackAndUndisturbedLatticeStays) {
+  const double l0 = 0.01, dt = 1e-3;
+  int n[3];
+  Particles p = movingSquare(l0, n);
+  const std::size_t centre = indexOf(2, n, 5, 0, 5), far = indexOf(2, n, 2, 0, 5);
+  const Vec3 displacement{0.1 * l0, 0, 0.05 * l0};
+  p.position[centre] += displacement;
+  const Particles before = p;
+  NeighbourList nl;
+  nl.build(p, kReRatio * l0, 2);
+  const MpsConstants c = latticeConstants(2, l0, kReRatio);
+  const double largest = shiftParticles(p, nl, c, 2.0, dt, 0.1 * l0);
+  const Vec3 dr = p.position[centre] - before.position[centre];
+  // Back towards its lattice site, by less than the displacement (no overshoot).
+  EXPECT_LT(dot(dr, displacement), -0.01 * norm2(displacement));
+  EXPECT_LT(norm(dr), norm(displacement));
+  EXPECT_GT(largest, 0.0);
+  // A particle with a full, symmetric stencil 3 l0 (> re) away does not move (rounding only).
+  EXPECT_LT(norm(p.position[far] - before.position[far]), 1e-15);
+}
+
+TEST(ParticleShifting, NothingMovesAtRest) {
+  const double l0 = 0.01;
+  int n[3];
+  Particles p = movingSquare(l0, n);
+  for (auto& v : p.velocity) v = Vec3{};
+  p.position[indexOf(2, n, 5, 0, 5)] += Vec3{0.2 * l0, 0, 0};
+  const Particles before = p;
+  NeighbourList nl;
+  nl.build(p, kReRatio * l0, 2);
+  EXPECT_EQ(shiftParticles(p, nl, latticeConstants(2, l0, kReRatio), 2.0, 1e-3, 0.1 * l0), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(norm(p.position[i] - before.position[i]), 0.0);
+}
+
+TEST(ParticleShifting, FreeSurfaceKeepsOnlyTangentialShift) {
+  // The top row of a lattice sees neighbours only below: grad C points down, and an
+  // unconstrained shift would lift the row off the water (checked first, so the test can
+  // fail). Flagged as free surface, the top row and the row under it (a surface neighbour)
+  // keep only the tangential part, which is zero on a flat lattice.
+  const double l0 = 0.01, dt = 1e-3;
+  int n[3];
+  Particles p = movingSquare(l0, n);
+  const std::size_t top = indexOf(2, n, 5, 0, 10), below = indexOf(2, n, 5, 0, 9);
+  const MpsConstants c = latticeConstants(2, l0, kReRatio);
+  NeighbourList nl;
+  nl.build(p, kReRatio * l0, 2);
+  Particles free = p;
+  shiftParticles(free, nl, c, 2.0, dt, 0.1 * l0);
+  EXPECT_GT(free.position[top].z - p.position[top].z, 1e-3 * l0);
+  for (int i = 0; i < n[0]; ++i) p.surface[indexOf(2, n, i, 0, 10)] = 1;
+  Particles kept = p;
+  shiftParticles(kept, nl, c, 2.0, dt, 0.1 * l0);
+  EXPECT_LT(norm(kept.position[top] - p.position[top]), 1e-15);
+  EXPECT_LT(norm(kept.position[below] - p.position[below]), 1e-15);
+}
+
+TEST(ParticleShifting, ShiftIsCapped) {
+  const double l0 = 0.01;
+  int n[3];
+  Particles p = movingSquare(l0, n);
+  for (auto& v : p.velocity) v = Vec3{1000.0, 0, 0};
+  const std::size_t centre = indexOf(2, n, 5, 0, 5);
+  p.position[centre] += Vec3{0.2 * l0, 0, 0};
+  const Particles before = p;
+  NeighbourList nl;
+  nl.build(p, kReRatio * l0, 2);
+  const double largest = shiftParticles(p, nl, latticeConstants(2, l0, kReRatio), 2.0, 1e-3, 0.05 * l0);
+  EXPECT_DOUBLE_EQ(largest, 0.05 * l0);
+  EXPECT_NEAR(norm(p.position[centre] - before.position[centre]), 0.05 * l0, 1e-15);
+}
+
+// ---- first-order gradient correction --------------------------------------------------------
+
+namespace {
+Vec3 apply(const double m[9], const Vec3& v) {
+  return Vec3{m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
+              m[6] * v.x + m[7] * v.y + m[8] * v.z};
+}
+// sum_j (phi_j - phi_i) r_ij w / r^2 for phi = a . x
+Vec3 rawGradientSum(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i, const Vec3& a) {
+  Vec3 s;
+  for (const std::uint32_t j : nl.of(i)) {
+    const Vec3 r = p.position[j] - p.position[i];
+    const double r2 = norm2(r);
+    if (r2 >= c.re * c.re || r2 <= 0) continue;
+    s += r * (dot(a, r) * weight(std::sqrt(r2), c.re) / r2);
+  }
+  return s;
+}
+}  // namespace
+
+class GradientCorrection : public ::testing::TestWithParam<int> {};
+
+TEST_P(GradientCorrection, LinearFieldExactOnDisorderedLattice) {
+  // 0.1 l0 random displacements: the plain MPS gradient of a linear field is off by several
+  // per cent (checked, so the test can fail); the corrected one is exact to rounding (1e-9 of
+  // |grad phi|: a 3x3 inverse of sums of ~30 terms).
+  const int dim = GetParam();
+  const double l0 = 0.01;
+  const int n[3] = {9, dim == 3 ? 9 : 1, 9};
+  Particles p = latticeBlock(dim, n, l0, Vec3{0, 0, 0});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.1 * l0, 0.1 * l0);
+  for (auto& x : p.position) x += Vec3{u(rng), dim == 3 ? u(rng) : 0.0, u(rng)};
+  NeighbourList nl;
+  nl.build(p, kReRatio * l0, dim);
+  const MpsConstants c = latticeConstants(dim, l0, kReRatio);
+  const Vec3 a{3.0, dim == 3 ? -2.0 : 0.0, 5.0};
+  double worstPlain = 0, worstCorrected = 0;
+  for (int i = 3; i <= 5; ++i)
+    for (int j = (dim == 3 ? 3 : 0); j <= (dim == 3 ? 5 : 0); ++j)
+      for (int k = 3; k <= 5; ++k) {
+        const std::size_t q = indexOf(dim, n, i, j, k);
+        const Vec3 sum = rawGradientSum(p, nl, c, q, a);
+        double m[9];
+        gradientCorrection(p, nl, c, q, m);
+        worstPlain = std::max(worstPlain, norm(sum * (c.dim / c.n0) - a) / norm(a));
+        worstCorrected = std::max(worstCorrected, norm(apply(m, sum) - a) / norm(a));
+      }
+  EXPECT_GT(worstPlain, 1e-2);
+  EXPECT_LT(worstCorrected, 1e-9);
+}
+
+TEST_P(GradientCorrection, LatticeIsPlainMpsAndSurfaceRowIsCorrected) {
+  const int dim = GetParam();
+  const double l0 = 0.01;
+  const int n[3] = {9, dim == 3 ? 9 : 1, 9};
+  Particles p = latticeBlock(dim, n, l0, Vec3{0, 0, 0});
+  NeighbourList nl;
+  nl.build(p, kReRatio * l0, dim);
+  const MpsConstants c = latticeConstants(dim, l0, kReRatio);
+  double m[9];
+  gradientCorrection(p, nl, c, indexOf(dim, n, 4, dim == 3 ? 4 : 0, 4), m);
+  for (int k = 0; k < 9; ++k) EXPECT_NEAR(m[k], k % 4 == 0 ? c.dim / c.n0 : 0.0, 1e-12 * c.dim / c.n0);
+  // The top row's stencil is one-sided; the hydrostatic gradient is still exact there.
+  const std::size_t top = indexOf(dim, n, 4, dim == 3 ? 4 : 0, 8);
+  const Vec3 a{0, 0, -9810.0};
+  gradientCorrection(p, nl, c, top, m);
+  EXPECT_LT(norm(apply(m, rawGradientSum(p, nl, c, top, a)) - a), 1e-9 * norm(a));
+  // A lone pair has no invertible stencil: plain MPS.
+  Particles two;
+  two.append(0, Kind::Fluid, -1, Vec3{0, 0, 0}, Vec3{});
+  two.append(1, Kind::Fluid, -1, Vec3{l0, 0, 0}, Vec3{});
+  two.numOwned = 2;
+  nl.build(two, kReRatio * l0, dim);
+  gradientCorrection(two, nl, c, 0, m);
+  for (int k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(m[k], k % 4 == 0 ? c.dim / c.n0 : 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Dim, GradientCorrection, ::testing::Values(2, 3),
+                         [](const ::testing::TestParamInfo<int>& info) { return info.param == 2 ? "D2" : "D3"; });

@@ -2,7 +2,8 @@
 """The same scene on 1 and on 2 ranks gives the same answer (to the tolerances of the issue).
 
 usage: check_ranks_agree.py WORKDIR CASE
-CASE dam_break:  the 2D dam break's surge front (mean x of the five leading particles on the
+CASE dam_break, dam_break_regularised (the same with mps.gradient_correction and
+                 mps.shifting, whose extra halo exchange this checks):  the 2D dam break's surge front (mean x of the five leading particles on the
                  floor: a single particle jitters by about l0, 1 % of the front) and total
                  kinetic energy at t = 0.2 s agree within 1 %;
 CASE floating:   the 2D floating body's settled height (mean over t >= 1.5 s) within 0.5 %;
@@ -25,6 +26,8 @@ work, case = sys.argv[1], sys.argv[2]
 root = os.path.join(os.path.dirname(__file__), "..", "..", "input")
 exe = os.environ.get("TSUNAGI_EXE", "tsunagi")
 scenes = {"dam_break": ("dam_break_2d.yaml", ["time.end=0.2"]),
+          "dam_break_regularised": ("dam_break_2d.yaml", ["time.end=0.2", "mps.gradient_correction=true",
+                                                          "mps.shifting=2"]),
           "floating": ("floating_body_2d.yaml", ["time.end=2.5", "output.particles=false"]),
           "hydrostatic": ("hydrostatic_2d.yaml", ["output.particles=false"])}
 scene, sets = scenes[case]
@@ -45,7 +48,7 @@ def rel(a, b):
     return abs(a - b) / max(abs(a), abs(b), 1e-300)
 
 
-if case == "dam_break":
+if case.startswith("dam_break"):
     vals = {}
     for n, out in outs.items():
         t, f = tr.particle_files(out)[-1]
