@@ -12,6 +12,9 @@ spacing: 0.015
 time: {end: 6.5, dt_max: 1.0e-3, output_interval: 0.5, probe_interval: 0.005}
 fluid: {density: 1000, viscosity: 1.0e-6}
 gravity: [0, -9.81]
+# The corrected gradient and particle shifting keep still water still enough for gauges to see
+# the wave (docs/numerics.md, "Particle shifting and the corrected gradient").
+mps: {gradient_correction: true, shifting: 2}
 geometry:
   - {type: tank,  min: [-0.63, 0], max: [7.02, 0.72]}
   - {type: fluid, min: [0, 0], max: [7.02, 0.45]}
@@ -22,6 +25,7 @@ wave_makers:
     depth: 0.45            # h, m
     paddle: {min: [-0.09, 0], max: [0, 0.72]}   # moves along +x; stroke sqrt(16 H h / 3) = 0.34 m
 probes:
-  - {name: gauge_2m, type: wave_gauge, x: 2.0, still_level: 0.45}
-  - {name: gauge_4m, type: wave_gauge, x: 4.0, still_level: 0.45}
+  # half-width 0.1 m: averages the particle-scale surface noise, lowers the crest by 0.07 % of H
+  - {name: gauge_2m, type: wave_gauge, x: 2.0, still_level: 0.45, width: 0.1}
+  - {name: gauge_4m, type: wave_gauge, x: 4.0, still_level: 0.45, width: 0.1}
 output: {directory: out/solitary_wave_2d, particles: false}

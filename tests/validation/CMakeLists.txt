@@ -94,10 +94,11 @@ foreach(case dam_break dam_break_regularised floating hydrostatic)
 endforeach()
 
 # The piston wave maker's solitary wave in a short 2D flume at the paper's depth (h = 0.45 m,
-# H = 0.048 m, l0 = h/30). Known defect: the crest arrives within 5 % of H but the celerity and
-# the trailing elevation miss the issue's criteria (docs/validation.md, "Solitary wave"); the
-# test passes while some criterion fails, fails once all of them are met, and always requires
-# the run to complete.
+# H = 0.048 m, l0 = h/30), with the corrected gradient and particle shifting. Known defect: the
+# crest arrives within 5 % of H, but the celerity (-3.0 % on 2 ranks) and the trailing elevation
+# (13 % of H) still miss the issue's 3 % and 10 % by small margins (docs/validation.md,
+# "Solitary wave"; one of four variants met all three). The test passes while some criterion
+# fails, fails once all of them are met, and always requires the run to complete.
 tsunagi_validation(solitary_wave_2d_known_defect 2 --scene ${IN}/solitary_wave_2d.yaml --out ${OUT}/solitary_wave_2d
   -- ${V}/check_solitary.py {out} --height 0.048 --depth 0.45
   --gauges gauge_2m:2.0,gauge_4m:4.0 --known-defect)
