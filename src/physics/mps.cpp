@@ -313,7 +313,8 @@ ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec
 }
 
 double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line, double halfWidth) {
-  const double w = halfWidth > 0 ? halfWidth : 2.0 * c.l0;
+  const double w = halfWidth > 0 ? halfWidth : 2.0 * c.l0;  // along the flume (x)
+  const double wy = 2.0 * c.l0;  // across: stays narrow, a periodic slab may be only a few l0 wide
   const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
   double depth = 0;
   for (std::size_t i = 0; i < p.numOwned; ++i) {
@@ -322,9 +323,9 @@ double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& l
     if (ax <= 0) continue;
     double weightXY = ax / w;
     if (c.dim == 3) {
-      const double ay = 1.0 - std::fabs(p.position[i].y - line.y) / w;
+      const double ay = 1.0 - std::fabs(p.position[i].y - line.y) / wy;
       if (ay <= 0) continue;
-      weightXY *= ay / w;
+      weightXY *= ay / wy;
     }
     depth += volume * weightXY;
   }

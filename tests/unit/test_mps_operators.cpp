@@ -784,3 +784,28 @@ TEST_P(GradientCorrection, LatticeIsPlainMpsAndSurfaceRowIsCorrected) {
 
 INSTANTIATE_TEST_SUITE_P(Dim, GradientCorrection, ::testing::Values(2, 3),
                          [](const ::testing::TestParamInfo<int>& info) { return info.param == 2 ? "D2" : "D3"; });
+
+// ---- wave gauge ------------------------------------------------------------------------------
+
+TEST(WaveGauge, LatticeColumnGivesItsDepthForAnyWidth) {
+  // The tent sampled on the lattice sums to 1 exactly (trapezoid rule of a piecewise-linear
+  // hat whose half-width is a whole number of spacings), so the gauge reads the depth of a
+  // resting lattice to rounding, whatever its width; in 3D across a 5-particle periodic slab.
+  const double l0 = 0.01;
+  for (int dim : {2, 3}) {
+    const int n[3] = {60, dim == 3 ? 5 : 1, 10};  // 0.6 m long, 0.1 m deep
+    Particles p = latticeBlock(dim, n, l0, Vec3{0.5 * l0, 0.5 * l0, 0.5 * l0});
+    const MpsConstants c = latticeConstants(dim, l0, kReRatio);
+    const Vec3 line{0.3, 0.025, 0};
+    for (double w : {0.0, 0.05, 0.1})
+      EXPECT_NEAR(gaugeColumnDepth(p, c, line, w), 0.1, 1e-12) << "dim " << dim << " half-width " << w;
+    // A step in the surface: the gauge sees the mean depth of its tent.
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.position[i].x > 0.3 && p.position[i].z > 0.09) p.position[i].z = -1;  // removed
+    Particles kept;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.position[i].z > 0) kept.append(static_cast<std::int64_t>(i), Kind::Fluid, -1, p.position[i], Vec3{});
+    kept.numOwned = kept.size();
+    EXPECT_NEAR(gaugeColumnDepth(kept, c, line, 0.1), 0.095, 1e-12) << "dim " << dim;
+  }
+}
