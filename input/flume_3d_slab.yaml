@@ -16,6 +16,9 @@ spacing: 0.01
 time: {end: 10.0, dt_max: 1.0e-3, output_interval: 0.1, probe_interval: 0.001, bodies_interval: 0.001}
 fluid: {density: 1000, viscosity: 1.0e-6}
 gravity: [0, 0, -9.81]
+# The corrected gradient and particle shifting keep still water still (docs/numerics.md,
+# "Particle shifting and the corrected gradient"); the wave gauges average over 0.1 m.
+mps: {gradient_correction: true, shifting: 2}
 domain: {min: [-0.8, 0, -0.1], max: [16.2, 0.05, 1.2], periodic: [false, true, false]}
 geometry:
   - {type: tank,  min: [-0.6, 0, 0], max: [16.0, 0.05, 0.8]}
@@ -27,8 +30,8 @@ bodies:
   - {name: structure, shape: box, center: [14.525, 0.025, 0.4775], size: [0.05, 0.05, 0.035], density: 2300, motion: fixed}
 probes:
   - {name: p_front, type: pressure, position: [14.5, 0.025, 0.47], window: 0.05}
-  - {name: gauge_2m, type: wave_gauge, x: 2.0, y: 0.025, still_level: 0.45}
-  - {name: gauge_4m, type: wave_gauge, x: 4.0, y: 0.025, still_level: 0.45}
+  - {name: gauge_2m, type: wave_gauge, x: 2.0, y: 0.025, still_level: 0.45, width: 0.1}
+  - {name: gauge_4m, type: wave_gauge, x: 4.0, y: 0.025, still_level: 0.45, width: 0.1}
   - {name: gauge_wall, type: wave_gauge, x: 13.9, y: 0.025, still_level: 0.45}
   - {name: gauge_apron, type: wave_gauge, x: 14.45, y: 0.025, bed: 0.46, still_level: 0.46}   # inundation depth in front of the structure
 output: {directory: out/flume_3d_slab}
