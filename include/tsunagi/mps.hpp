@@ -6,6 +6,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "tsunagi/neighbour_list.hpp"
 #include "tsunagi/particles.hpp"
 
@@ -86,11 +88,11 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
 /// First-order gradient correction (Randles & Libersky; in MPS Khayyer & Gotoh 2011): the
 /// matrix C_i = (sum_j w r_ij r_ij^T / r^2)^-1 that replaces d/n0 in the gradient, so that
 /// C_i sum_j (phi_j - phi_i) r_ij w / r^2 is exact for a linear phi on any arrangement (on the
-/// lattice C_i = (d/n0) I). Where the stencil is one-sided (det C_i^-1 below half its lattice
-/// value: the free surface, spray) it falls back to (d/n0) I. In 2D (the x-z plane) the y row
-/// is the lattice's. Writes the 3x3 matrix row-major into out[9].
-void gradientCorrection(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i,
-                        double out[9]);
+/// lattice C_i = (d/n0) I). Where the stencil is degenerate (det C_i^-1 below 0.2 of its
+/// lattice value: spray, lone pairs; a flat free surface is about 0.4 and is corrected) it
+/// falls back to (d/n0) I. In 2D (the x-z plane) the y row is the lattice's.
+Eigen::Matrix3d gradientCorrection(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                                   std::size_t i);
 
 /// Pressure correction of owned fluid particles: u += -(dt/rho) grad P, x += dt * that.
 /// corrected: the gradient uses gradientCorrection (mps.gradient_correction) instead of d/n0.
@@ -141,10 +143,10 @@ ProbeSums pressureProbeSums(const Particles& p, const MpsConstants& c, const Vec
 
 /// Wave gauge: the water column at a vertical line from the fluid volume around it,
 ///   depth = sum_i V tent_w(x_i - x_g) tent_2l0(y_i - y_g) (3D),  tent_w(s) = max(0, 1 - |s|/w) / w,
-/// with V = l0^d and w = halfWidth along x (2 l0 when 0; across, y, always 2 l0): a smooth, sub-particle measure of the local
-/// water depth (a particle crossing the line changes it gradually); a wider w averages out
-/// the particle-scale surface noise of waves much longer than w. Sums over owned fluid
-/// particles; the caller reduces over ranks.
+/// with V = l0^d and w = halfWidth along x (2 l0 when 0; across, in y, always 2 l0): a smooth,
+/// sub-particle measure of the local water depth (a particle crossing the line changes it
+/// gradually); a wider w averages out the particle-scale surface noise of waves much longer
+/// than w. Sums over owned fluid particles; the caller reduces over ranks.
 double gaugeColumnDepth(const Particles& p, const MpsConstants& c, const Vec3& line, double halfWidth = 0);
 
 }  // namespace tsunagi

@@ -150,40 +150,25 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
   row.rhs = -source;
 }
 
-static double kGradientCorrectionMinDet = 0.2;
+// Below this fraction of the lattice determinant the stencil is too one-sided to invert.
+constexpr double kGradientCorrectionMinDet = 0.2;
 
-void gradientCorrection(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i,
-                        double out[9]) {
+Eigen::Matrix3d gradientCorrection(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
+                                   std::size_t i) {
   const double re2 = c.re * c.re;
-  double m[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   for (const std::uint32_t j : nl.of(i)) {
     const Vec3 rij = p.position[j] - p.position[i];
     const double r2 = norm2(rij);
     if (r2 >= re2 || r2 <= 0) continue;
-    const double f = weight(std::sqrt(r2), c.re) / r2;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) m[a][b] += rij[a] * rij[b] * f;
+    const Eigen::Vector3d r(rij.x, rij.y, rij.z);
+    m += (weight(std::sqrt(r2), c.re) / r2) * r * r.transpose();
   }
   const double lattice = c.n0 / c.dim;  // m on the lattice is lattice * I
-  if (c.dim == 2) m[1][1] = lattice;
-  const double cof00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-  const double cof01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-  const double cof02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-  const double det = m[0][0] * cof00 + m[0][1] * cof01 + m[0][2] * cof02;
-  if (!(det > kGradientCorrectionMinDet * lattice * lattice * lattice)) {
-    for (int k = 0; k < 9; ++k) out[k] = (k % 4 == 0) ? 1.0 / lattice : 0.0;
-    return;
-  }
-  const double inv = 1.0 / det;
-  out[0] = cof00 * inv;
-  out[1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv;
-  out[2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv;
-  out[3] = cof01 * inv;
-  out[4] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * inv;
-  out[5] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * inv;
-  out[6] = cof02 * inv;
-  out[7] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * inv;
-  out[8] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * inv;
+  if (c.dim == 2) m(1, 1) = lattice;
+  if (!(m.determinant() > kGradientCorrectionMinDet * lattice * lattice * lattice))
+    return Eigen::Matrix3d::Identity() / lattice;
+  return m.inverse();
 }
 
 void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt,
@@ -194,12 +179,10 @@ void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, 
   for (std::size_t i = 0; i < p.numOwned; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
     Vec3 grad = pressureGradient(p, nl, c, i);
-    if (corrected) {
-      double m[9];
-      gradientCorrection(p, nl, c, i, m);
-      const Vec3 sum = grad * (c.n0 / c.dim);  // undo d/n0, apply C_i
-      grad = Vec3{m[0] * sum.x + m[1] * sum.y + m[2] * sum.z, m[3] * sum.x + m[4] * sum.y + m[5] * sum.z,
-                  m[6] * sum.x + m[7] * sum.y + m[8] * sum.z};
+    if (corrected) {  // undo d/n0, apply C_i
+      const Eigen::Vector3d g =
+          gradientCorrection(p, nl, c, i) * (Eigen::Vector3d(grad.x, grad.y, grad.z) * (c.n0 / c.dim));
+      grad = Vec3{g.x(), g.y(), g.z()};
     }
     du[i] = grad * (-dt / density);
   }

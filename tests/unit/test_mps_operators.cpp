@@ -707,9 +707,9 @@ TEST(ParticleShifting, ShiftIsCapped) {
 // ---- first-order gradient correction --------------------------------------------------------
 
 namespace {
-Vec3 apply(const double m[9], const Vec3& v) {
-  return Vec3{m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
-              m[6] * v.x + m[7] * v.y + m[8] * v.z};
+Vec3 apply(const Eigen::Matrix3d& m, const Vec3& v) {
+  const Eigen::Vector3d r = m * Eigen::Vector3d(v.x, v.y, v.z);
+  return Vec3{r.x(), r.y(), r.z()};
 }
 // sum_j (phi_j - phi_i) r_ij w / r^2 for phi = a . x
 Vec3 rawGradientSum(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i, const Vec3& a) {
@@ -747,8 +747,7 @@ TEST_P(GradientCorrection, LinearFieldExactOnDisorderedLattice) {
       for (int k = 3; k <= 5; ++k) {
         const std::size_t q = indexOf(dim, n, i, j, k);
         const Vec3 sum = rawGradientSum(p, nl, c, q, a);
-        double m[9];
-        gradientCorrection(p, nl, c, q, m);
+        const Eigen::Matrix3d m = gradientCorrection(p, nl, c, q);
         worstPlain = std::max(worstPlain, norm(sum * (c.dim / c.n0) - a) / norm(a));
         worstCorrected = std::max(worstCorrected, norm(apply(m, sum) - a) / norm(a));
       }
@@ -764,13 +763,12 @@ TEST_P(GradientCorrection, LatticeIsPlainMpsAndSurfaceRowIsCorrected) {
   NeighbourList nl;
   nl.build(p, kReRatio * l0, dim);
   const MpsConstants c = latticeConstants(dim, l0, kReRatio);
-  double m[9];
-  gradientCorrection(p, nl, c, indexOf(dim, n, 4, dim == 3 ? 4 : 0, 4), m);
-  for (int k = 0; k < 9; ++k) EXPECT_NEAR(m[k], k % 4 == 0 ? c.dim / c.n0 : 0.0, 1e-12 * c.dim / c.n0);
+  Eigen::Matrix3d m = gradientCorrection(p, nl, c, indexOf(dim, n, 4, dim == 3 ? 4 : 0, 4));
+  for (int k = 0; k < 9; ++k) EXPECT_NEAR(m(k / 3, k % 3), k % 4 == 0 ? c.dim / c.n0 : 0.0, 1e-12 * c.dim / c.n0);
   // The top row's stencil is one-sided; the hydrostatic gradient is still exact there.
   const std::size_t top = indexOf(dim, n, 4, dim == 3 ? 4 : 0, 8);
   const Vec3 a{0, 0, -9810.0};
-  gradientCorrection(p, nl, c, top, m);
+  m = gradientCorrection(p, nl, c, top);
   EXPECT_LT(norm(apply(m, rawGradientSum(p, nl, c, top, a)) - a), 1e-9 * norm(a));
   // A lone pair has no invertible stencil: plain MPS.
   Particles two;
@@ -778,8 +776,8 @@ TEST_P(GradientCorrection, LatticeIsPlainMpsAndSurfaceRowIsCorrected) {
   two.append(1, Kind::Fluid, -1, Vec3{l0, 0, 0}, Vec3{});
   two.numOwned = 2;
   nl.build(two, kReRatio * l0, dim);
-  gradientCorrection(two, nl, c, 0, m);
-  for (int k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(m[k], k % 4 == 0 ? c.dim / c.n0 : 0.0);
+  m = gradientCorrection(two, nl, c, 0);
+  for (int k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(m(k / 3, k % 3), k % 4 == 0 ? c.dim / c.n0 : 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dim, GradientCorrection, ::testing::Values(2, 3),
