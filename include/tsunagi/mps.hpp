@@ -71,9 +71,17 @@ Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsCons
 void extrapolateDummyPressure(Particles& p, const NeighbourList& nl, const MpsConstants& c);
 
 /// One row of the PPE  sum_j a_ij (P_i - P_j) + (rho alpha / dt^2) P_i = -source_i,
-/// a_ij = (2d / (lambda n0)) w_ij over neighbours with a pressure; neighbours on the free
-/// surface have P = 0 and enter the diagonal only. Symmetric positive definite when every
-/// connected set of rows touches the surface or alpha > 0.
+/// a_ij = (2d / (lambda n0)) w_ij over neighbours with a pressure; neighbours that are not
+/// rows (P = 0: the free surface, or spray when the surface is extrapolated) enter the
+/// diagonal only. Symmetric positive definite when every connected set of rows touches a
+/// P = 0 particle or a surface row, or alpha > 0.
+///
+/// extrapolatedSurface: a free-surface particle i is a row too, with no source,
+///   sum_j a_ij (P_i - P_j) + kappa_i P_i = 0,   kappa_i = (2d / (lambda n0)) (2 / l0) |m_i|,
+/// m_i = sum_j w_ij r_ij its first moment (pointing into the water). For any linear field
+/// P = P_i + G.r this is P_i = -(l0/2) n.G with n = -m_i/|m_i|: the linear extrapolation of
+/// P vanishes half a spacing outside the particle, on the water's surface, rather than at
+/// the particle. The row stays symmetric (a_ij = a_ji) and diagonally dominant.
 struct PpeRow {
   double diagonal = 0, rhs = 0;
   std::vector<std::int64_t> columns;  // global rows of unknown neighbours
@@ -81,6 +89,7 @@ struct PpeRow {
 };
 struct PpeParameters {
   double density = 1000, dt = 1e-3, gamma = 0.01, compressibility = 1e-9;
+  bool extrapolatedSurface = false;
 };
 void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
             const PpeParameters& pp, std::size_t i, PpeRow& row);

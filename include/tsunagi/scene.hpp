@@ -36,6 +36,11 @@ struct FluidSpec {
 
 enum class Coupling { Pressure /* paper eq. 15 */, Velocity /* paper eq. 14 */ };
 
+/// Where the free-surface condition P = 0 holds: at the surface particles (the paper's MPS),
+/// or half a spacing outside them, where the water's surface is (docs/numerics.md,
+/// "The free-surface pressure").
+enum class SurfacePressure { AtParticles, Extrapolated };
+
 struct MpsSpec {
   double reRatio = 2.1;            // re / l0
   double surfaceThreshold = 0.8;   // free surface if N_i < threshold * N0
@@ -52,6 +57,7 @@ struct MpsSpec {
   double collisionRestitution = 0.2;
   bool gradientCorrection = false; // first-order corrected pressure gradient of the fluid
   double shifting = 0;             // A of the particle shifting, dr = -A re |u| dt grad C; 0: off
+  SurfacePressure surfacePressure = SurfacePressure::AtParticles;
   double skin = 0.3;               // neighbour-list skin / l0
   double repartitionImbalance = 1.25;  // repartition when max/mean owned exceeds this
 };

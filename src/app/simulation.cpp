@@ -253,14 +253,20 @@ void Simulation::numberDensityAndSurface() {
   numberDensity(p_, domain_->neighbours(), c_, neighbourCount_);
   markFreeSurface(p_, neighbourCount_, c_, scene_.mps.surfaceThreshold);
   isRow_.assign(p_.numOwned, 0);
-  for (std::size_t i = 0; i < p_.numOwned; ++i) isRow_[i] = hasPressure(p_.kind[i]) && !p_.surface[i];
+  // With the extrapolated surface condition a surface particle is a row too, unless it is
+  // spray (fewer than a quarter of the lattice's neighbours): there P = 0 stays exact enough.
+  const bool surfaceRows = scene_.mps.surfacePressure == SurfacePressure::Extrapolated;
+  const std::int32_t sprayLimit = c_.N0 / 4;
+  for (std::size_t i = 0; i < p_.numOwned; ++i)
+    isRow_[i] = hasPressure(p_.kind[i]) && (!p_.surface[i] || (surfaceRows && neighbourCount_[i] >= sprayLimit));
   const RowRange rows = numberRows(comm_, p_, isRow_);
   domain_->forward(p_, kPpeRow);
   ppeRows_ = rows;
 }
 
 void Simulation::solvePressure(double dt) {
-  PpeParameters pp{scene_.fluid.density, dt, scene_.mps.gamma, scene_.mps.compressibility};
+  PpeParameters pp{scene_.fluid.density, dt, scene_.mps.gamma, scene_.mps.compressibility,
+                   scene_.mps.surfacePressure == SurfacePressure::Extrapolated};
   lastPpe_ = solver_->solve(p_, domain_->neighbours(), c_, pp, ppeRows_, &clock_);
   if (!lastPpe_.converged()) {
     std::ostringstream m;

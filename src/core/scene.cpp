@@ -148,6 +148,11 @@ SceneSpec parseScene(const Config& c) {
     p.gradientCorrection = m.get<bool>("gradient_correction", p.gradientCorrection);
     p.shifting = nonNegative(m, "shifting", m.get<double>("shifting", p.shifting));
     if (p.shifting > 10.0) m.fail("shifting", "must not exceed 10 (A of dr = -A re |u| dt grad C; 1-3 is usual)");
+    const auto surface = m.get<std::string>("surface_pressure", p.surfacePressure == SurfacePressure::Extrapolated ? "extrapolated" : "particles");
+    if (surface == "particles") p.surfacePressure = SurfacePressure::AtParticles;
+    else if (surface == "extrapolated") p.surfacePressure = SurfacePressure::Extrapolated;
+    else m.fail("surface_pressure", "must be 'particles' (P = 0 on the surface particles, the paper's) or 'extrapolated' "
+                                    "(P = 0 half a spacing outside them, at the water's surface); got '" + surface + "'");
     p.skin = nonNegative(m, "skin", m.get<double>("skin", p.skin));
     p.repartitionImbalance = m.get<double>("repartition_imbalance", p.repartitionImbalance);
     if (p.repartitionImbalance <= 1.0) m.fail("repartition_imbalance", "must exceed 1");

@@ -94,9 +94,13 @@ Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsCons
   // wall): without them a particle next to a wall sees one layer of pressure on the wall
   // side and two on the fluid side, and is pushed into the wall.
   const double re2 = c.re * c.re;
+  // On the free surface the stencil is one-sided and the Phat term, (P_i - Phat) sum r w / r^2,
+  // would push the particle out of the water whenever a neighbour's pressure is lower: the
+  // surface particle uses its own pressure (with P = 0 there, as by default, nothing changes).
   double pmin = p.pressure[i];
-  for (const std::uint32_t j : nl.of(i))
-    if (norm2(p.position[j] - p.position[i]) < re2) pmin = std::min(pmin, p.pressure[j]);
+  if (!p.surface[i])
+    for (const std::uint32_t j : nl.of(i))
+      if (norm2(p.position[j] - p.position[i]) < re2) pmin = std::min(pmin, p.pressure[j]);
   Vec3 grad;
   for (const std::uint32_t j : nl.of(i)) {
     const Vec3 rij = p.position[j] - p.position[i];
@@ -131,16 +135,25 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
   const double re2 = c.re * c.re;
   const double lapCoef = 2.0 * c.dim / (c.lambda * c.n0);
   double diag = pp.density * pp.compressibility / (pp.dt * pp.dt);
+  Vec3 moment;  // sum_j w_ij r_ij
   for (const std::uint32_t j : nl.of(i)) {
     if (!hasPressure(p.kind[j])) continue;
-    const double r2 = norm2(p.position[j] - p.position[i]);
+    const Vec3 rij = p.position[j] - p.position[i];
+    const double r2 = norm2(rij);
     if (r2 >= re2) continue;
-    const double a = lapCoef * weight(std::sqrt(r2), c.re);
+    const double w = weight(std::sqrt(r2), c.re);
+    const double a = lapCoef * w;
     diag += a;
+    moment += rij * w;
     if (p.ppeRow[j] >= 0) {
       row.columns.push_back(p.ppeRow[j]);
       row.values.push_back(-a);
     }
+  }
+  if (pp.extrapolatedSurface && p.surface[i]) {
+    row.diagonal = diag + lapCoef * (2.0 / c.l0) * norm(moment);
+    row.rhs = 0;
+    return;
   }
   row.diagonal = diag;
   const double div = velocityDivergence(p, nl, c, i);

@@ -71,9 +71,9 @@ PpeResult PressureSolver::solve(Particles& p, const NeighbourList& nl, const Mps
                                 const PpeParameters& pp, const RowRange& rows, StageClock* clock) {
   PpeResult result;
   for (std::size_t i = 0; i < p.numOwned; ++i)
-    if (p.surface[i] || !hasPressure(p.kind[i])) p.pressure[i] = 0.0;
+    if (p.ppeRow[i] < 0) p.pressure[i] = 0.0;
   if (rows.global == 0) {
-    result.reason = KSP_CONVERGED_ATOL;  // nothing to solve: every particle is on the surface
+    result.reason = KSP_CONVERGED_ATOL;  // nothing to solve: every particle has P = 0 (surface, spray)
     return result;
   }
   if (clock) clock->start(Stage::PpeAssembly);

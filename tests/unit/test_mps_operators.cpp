@@ -365,14 +365,20 @@ INSTANTIATE_TEST_SUITE_P(Dim, PerfectLattice, ::testing::Values(2, 3),
 
 class FreeSurface : public ::testing::TestWithParam<int> {};
 
+/// Number density and surface flags of a block, the way a step computes them; the counts.
+std::vector<std::int32_t> markSurface(Block& b) {
+  std::vector<std::int32_t> count;
+  numberDensity(b.p, b.nl, b.c, count);
+  markFreeSurface(b.p, count, b.c, 0.8);
+  return count;
+}
+
 TEST_P(FreeSurface, TopLayerIsSurfaceSecondLayerIsNot) {
   // Counts for an interior column: 3D top layer 22 (of 32) < 25.6, second layer 31;
   // 2D top 8 (of 12) < 9.6, second 11.
   Block b = makeBlock(GetParam());
   const int d = b.dim;
-  std::vector<std::int32_t> count;
-  numberDensity(b.p, b.nl, b.c, count);
-  markFreeSurface(b.p, count, b.c, 0.8);
+  const std::vector<std::int32_t> count = markSurface(b);
   const int top = b.n[2] - 1;
   const int ny = d == 3 ? b.n[1] : 1;
   const int m0 = b.n[0] / 2, m1 = d == 3 ? b.n[1] / 2 : 0;
@@ -415,6 +421,55 @@ TEST_P(FreeSurface, DummyParticlesAreNeverSurface) {
   numberDensity(w.p, w.nl, w.c, count);
   markFreeSurface(w.p, count, w.c, 0.8);
   EXPECT_EQ(w.p.surface[indexOf(d, w.n, w.n[0] / 2, d == 3 ? w.n[1] / 2 : 0, w.n[2] - 1)], 1);
+}
+
+TEST_P(FreeSurface, ExtrapolatedSurfaceRowPutsZeroPressureHalfASpacingOut) {
+  // mps.surface_pressure: extrapolated. On the top layer of a lattice the row
+  //   sum_j a_ij (P_i - P_j) + kappa_i P_i = 0
+  // holds for the hydrostatic field P = rho g (H - z) with H half a spacing above the top
+  // layer (there sum_j w r_ij points straight down), and for any linear field it means
+  // P_i = -(l0/2) n.G. It has no source, and it is diagonally dominant. Rounding tolerance:
+  // sums of ~30 terms of size rho g l0 lapCoef.
+  Block b = makeBlock(GetParam());
+  const int d = b.dim;
+  markSurface(b);
+  for (std::size_t i = 0; i < b.p.size(); ++i) b.p.ppeRow[i] = static_cast<std::int64_t>(i);
+  const double top = b.p.position[indexOf(d, b.n, 0, 0, b.n[2] - 1)].z;
+  const double rhoG = 1000 * 9.81;
+  const std::size_t i = indexOf(d, b.n, b.n[0] / 2, d == 3 ? b.n[1] / 2 : 0, b.n[2] - 1);
+  ASSERT_EQ(b.p.surface[i], 1);
+  PpeParameters pp;
+  pp.compressibility = 0.0;
+  pp.extrapolatedSurface = true;
+  pp.gamma = 0.5;  // a source would show
+  b.p.numberDensity[i] *= 0.7;
+  auto residual = [&](auto field) {
+    PpeRow row;
+    ppeRow(b.p, b.nl, b.c, pp, i, row);
+    EXPECT_EQ(row.rhs, 0.0);
+    double offDiagonal = 0;
+    double r = row.diagonal * field(b.p.position[i]);
+    for (std::size_t m = 0; m < row.columns.size(); ++m) {
+      r += row.values[m] * field(b.p.position[static_cast<std::size_t>(row.columns[m])]);
+      offDiagonal += std::fabs(row.values[m]);
+    }
+    EXPECT_GT(row.diagonal, 1.2 * offDiagonal);  // kappa: a one-sided first moment, not small
+    return r / row.diagonal;
+  };
+  const double hydrostatic = residual([&](const Vec3& x) { return rhoG * (top + 0.5 * b.l0 - x.z); });
+  EXPECT_NEAR(hydrostatic, 0.0, 1e-9 * rhoG * b.l0);
+  // Zero at the particle (the default condition's field) does not satisfy it: the row
+  // really moves the zero level. The residual is -(rho g l0/2) kappa/diagonal; kappa is about
+  // half the diagonal (measured -0.25 rho g l0 in 2D, -0.22 in 3D).
+  const double atParticles = residual([&](const Vec3& x) { return rhoG * (top - x.z); });
+  EXPECT_LT(atParticles, -0.2 * rhoG * b.l0);
+  // An interior row is unchanged by the option.
+  PpeRow interior, plain;
+  ppeRow(b.p, b.nl, b.c, pp, b.centre, interior);
+  pp.extrapolatedSurface = false;
+  ppeRow(b.p, b.nl, b.c, pp, b.centre, plain);
+  EXPECT_EQ(interior.diagonal, plain.diagonal);
+  EXPECT_EQ(interior.rhs, plain.rhs);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dim, FreeSurface, ::testing::Values(2, 3),

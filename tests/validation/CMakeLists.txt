@@ -86,8 +86,9 @@ set_tests_properties(validation.write_failure_full_disk PROPERTIES LABELS "valid
 
 # The same scene on 1 and 2 ranks: dam break front and kinetic energy before the wall impact
 # (t = 0.2 s, before the impact at 0.25 s: after it the splash is chaotic and round-off grows; the kinetic energies were 1.8 % apart at 0.3 s),
-# floating-body settled height, hydrostatic probe pressures.
-foreach(case dam_break dam_break_regularised floating hydrostatic)
+# floating-body settled height, hydrostatic probe pressures (also with the extrapolated free-surface
+# pressure, whose surface rows are numbered across ranks).
+foreach(case dam_break dam_break_regularised floating hydrostatic hydrostatic_extrapolated)
   add_test(NAME validation.ranks_1v2_${case} COMMAND ${PY} ${V}/check_ranks_agree.py ${OUT}/ranks ${case})
   set_tests_properties(validation.ranks_1v2_${case} PROPERTIES LABELS "validation;mpi" PROCESSORS 2
                        ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 600)

@@ -7,7 +7,12 @@ CASE dam_break, dam_break_regularised (the same with mps.gradient_correction and
                  floor: a single particle jitters by about l0, 1 % of the front) and total
                  kinetic energy at t = 0.2 s agree within 1 %;
 CASE floating:   the 2D floating body's settled height (mean over t >= 1.5 s) within 0.5 %;
-CASE hydrostatic: the 2D tank's time-averaged probe pressures (t >= 0.3 s) within 0.1 %.
+CASE hydrostatic: the 2D tank's time-averaged probe pressures (t >= 0.3 s) within 0.1 %;
+CASE hydrostatic_extrapolated: the same with mps.gradient_correction and
+                 mps.surface_pressure: extrapolated (surface particles are PPE rows, numbered
+                 across ranks); both runs must also read within 2 % of rho g (H - z). Measured
+                 -0.5 % and -1.2 %; with P = 0 on the surface particles the 0.15 m probe reads
+                 3.6 % low (the rho g l0/2 offset, docs/numerics.md "The free-surface pressure").
 The runs differ only in the order of floating-point sums (halo, reductions, the PPE's
 distribution), so any larger difference is a bug in the parallel plumbing. Runs tsunagi
 itself ($TSUNAGI_EXE).
@@ -29,7 +34,9 @@ scenes = {"dam_break": ("dam_break_2d.yaml", ["time.end=0.2"]),
           "dam_break_regularised": ("dam_break_2d.yaml", ["time.end=0.2", "mps.gradient_correction=true",
                                                           "mps.shifting=2"]),
           "floating": ("floating_body_2d.yaml", ["time.end=2.5", "output.particles=false"]),
-          "hydrostatic": ("hydrostatic_2d.yaml", ["output.particles=false"])}
+          "hydrostatic": ("hydrostatic_2d.yaml", ["output.particles=false"]),
+          "hydrostatic_extrapolated": ("hydrostatic_2d.yaml", ["output.particles=false", "mps.gradient_correction=true",
+                                                              "mps.surface_pressure=extrapolated"])}
 scene, sets = scenes[case]
 outs = {}
 ok = True
@@ -69,12 +76,19 @@ elif case == "floating":
         z[n] = float(np.mean(b["z"][b["time"] >= 1.5]))
         print(f"  {n} rank(s): settled height {z[n]:.6f} m")
     ok &= tr.check(rel(z[1], z[2]) < 0.005, f"settled heights within 0.5 % ({100 * rel(z[1], z[2]):.4f} %)")
-elif case == "hydrostatic":
-    for name in ("p_bottom", "p_mid"):
+elif case.startswith("hydrostatic"):
+    depth = 0.3  # m, the scene's water
+    for name, z in (("p_bottom", 0.05), ("p_mid", 0.15)):
         v = {}
         for n, out in outs.items():
             pr = tr.read_csv(os.path.join(out, "probes.csv"))
             v[n] = float(np.mean(pr[name][pr["time"] >= 0.3]))
         print(f"  {name}: {v[1]:.3f} Pa on 1 rank, {v[2]:.3f} Pa on 2 ranks")
         ok &= tr.check(rel(v[1], v[2]) < 0.001, f"{name} within 0.1 % ({100 * rel(v[1], v[2]):.4f} %)")
+        if case == "hydrostatic_extrapolated":
+            exact = 1000 * 9.81 * (depth - z)
+            for n in (1, 2):
+                err = (v[n] - exact) / exact
+                ok &= tr.check(abs(err) < 0.02, f"{name} on {n} rank(s) within 2 % of rho g (H - z) = {exact:.1f} Pa "
+                                                f"({100 * err:+.2f} %)")
 sys.exit(0 if ok else 1)
