@@ -367,8 +367,16 @@ def scene_value(outdir, pattern, default=float("nan")):
     return default
 
 
+def _load_bounds(eta, hb, B, rho, g):
+    """(hydrostatic, Asakura) horizontal forces of an inundation depth eta on a structure of
+    height hb and width B."""
+    f_h = rho * g * (0.5 * eta ** 2 if eta <= hb else eta * hb - 0.5 * hb ** 2) * B
+    f_a = rho * g * (3 * eta * hb - 0.5 * hb ** 2 if 3 * eta >= hb else 0.5 * (3 * eta) ** 2) * B
+    return f_h, f_a
+
+
 def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81, window=0.05,
-                pressure="p_front", inundation="gauge_apron", body="structure"):
+                pressure="p_front", inundation="gauge_apron", body="structure", incident=None):
     """Issue #6's load criteria over runs of the paper flume with different wave heights H:
     the peak gauge pressure grows monotonically with H; the peak horizontal force on the
     structure lies between the hydrostatic estimate and Asakura's. With eta the peak
@@ -376,7 +384,19 @@ def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81,
       hydrostatic  F_h = rho g eta^2 B / 2               (eta <= h_b; rho g (eta h_b - h_b^2/2) B above)
       Asakura      F_A = rho g (3 eta h_b - h_b^2 / 2) B (3 eta >= h_b; rho g (3 eta)^2 B / 2 below)
     Pressure, force and inundation depth are all `window` (0.05 s) trailing averages, as the
-    paper reports its gauge pressure; B = 1 m in 2D (forces per metre), the slab width in 3D."""
+    paper reports its gauge pressure; B = 1 m in 2D (forces per metre), the slab width in 3D.
+
+    incident: runs of the same waves without the structure (any order; matched by H). Asakura
+    et al. (2000) define eta as the inundation depth of the passing flow, measured where the
+    structure would stand but without it; with the structure the depth in front of it also
+    holds the water that piles up once the flow overtops it. With incident runs the force
+    criterion uses their peak depth at the same gauge, and the depth with the structure is
+    reported beside it; without them, the depth with the structure is all there is."""
+    incident_eta = {}
+    for d in incident or []:
+        pr = read_csv(os.path.join(d, "probes.csv"))
+        H = scene_value(d, r"height:\s*([0-9.eE+-]+)")
+        incident_eta[round(H, 6)] = (float(np.max(moving_average(pr["time"], pr[inundation], window))), d)
     rows = []
     for outdir in outdirs:
         s = summary(outdir)
@@ -391,27 +411,48 @@ def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81,
         f_avg = moving_average(tb, fx, window)
         eta = float(np.max(eta_avg))
         hb = structure_height
-        f_h = rho * g * (0.5 * eta ** 2 if eta <= hb else eta * hb - 0.5 * hb ** 2) * B
-        f_a = rho * g * (3 * eta * hb - 0.5 * hb ** 2 if 3 * eta >= hb else 0.5 * (3 * eta) ** 2) * B
+        f_h, f_a = _load_bounds(eta, hb, B, rho, g)
         i = int(np.argmax(f_avg))
-        rows.append({"outdir": outdir, "H": H, "status": s.get("status"), "p_peak": float(np.max(p_avg)),
-                     "p_peak_time": float(pr["time"][int(np.argmax(p_avg))]), "eta": eta, "f_peak": float(f_avg[i]),
-                     "f_peak_time": float(tb[i]), "f_raw_peak": float(np.max(fx)), "f_hydrostatic": f_h,
-                     "f_asakura": f_a, "width": B, "particles": s.get("particles_start"), "wall": s.get("wall_time_s"),
-                     "ranks": s.get("ranks"), "spacing": s.get("spacing_m")})
+        row = {"outdir": outdir, "H": H, "status": s.get("status"), "p_peak": float(np.max(p_avg)),
+               "p_peak_time": float(pr["time"][int(np.argmax(p_avg))]), "eta": eta, "f_peak": float(f_avg[i]),
+               "f_peak_time": float(tb[i]), "f_raw_peak": float(np.max(fx)), "f_hydrostatic": f_h,
+               "f_asakura": f_a, "width": B, "particles": s.get("particles_start"), "wall": s.get("wall_time_s"),
+               "ranks": s.get("ranks"), "spacing": s.get("spacing_m")}
+        if incident is not None:
+            if round(H, 6) not in incident_eta:
+                raise ValueError(f"no incident run (without the structure) for H = {H} m among {list(incident)}")
+            eta_i, d = incident_eta[round(H, 6)]
+            row["eta_incident"], row["incident_outdir"] = eta_i, d
+            row["f_hydrostatic_incident"], row["f_asakura_incident"] = _load_bounds(eta_i, hb, B, rho, g)
+        rows.append(row)
     rows.sort(key=lambda r: r["H"])
     report = [(None, f"structure height h_b = {structure_height} m; {window} s averages of pressure, force and "
                      f"inundation depth")]
     for r in rows:
         report.append((None, f"  H = {100 * r['H']:.1f} cm: peak pressure {r['p_peak']:.1f} Pa at {r['p_peak_time']:.2f} s; "
-                             f"inundation depth eta = {100 * r['eta']:.2f} cm; peak force {r['f_peak']:.2f} N/m at "
-                             f"{r['f_peak_time']:.2f} s (raw 1000 Hz peak {r['f_raw_peak']:.2f}); hydrostatic "
-                             f"{r['f_hydrostatic']:.2f}, Asakura {r['f_asakura']:.2f}"))
+                             f"peak force {r['f_peak']:.2f} N/m at {r['f_peak_time']:.2f} s (raw 1000 Hz peak "
+                             f"{r['f_raw_peak']:.2f})"))
+        if "eta_incident" in r:
+            report.append((None, f"    incident inundation depth (no structure) {100 * r['eta_incident']:.2f} cm: "
+                                 f"hydrostatic {r['f_hydrostatic_incident']:.2f}, Asakura {r['f_asakura_incident']:.2f}"))
+        report.append((None, f"    depth in front of the structure {100 * r['eta']:.2f} cm: hydrostatic "
+                             f"{r['f_hydrostatic']:.2f}, Asakura {r['f_asakura']:.2f}"
+                             + (" (reported, not the criterion: it includes the water piled up after overtopping)"
+                                if "eta_incident" in r else "")))
     peaks = [r["p_peak"] for r in rows]
     report.append((len(rows) >= 2 and all(b > a for a, b in zip(peaks, peaks[1:])),
                    "peak gauge pressure grows monotonically with H"))
     for r in rows:
-        report.append((r["f_hydrostatic"] <= r["f_peak"] <= r["f_asakura"],
-                       f"H = {100 * r['H']:.1f} cm: peak force between the hydrostatic and Asakura estimates"))
+        if "eta_incident" in r:
+            report.append((r["f_hydrostatic_incident"] <= r["f_peak"] <= r["f_asakura_incident"],
+                           f"H = {100 * r['H']:.1f} cm: peak force between the hydrostatic and Asakura estimates "
+                           f"of the incident inundation depth"))
+        else:
+            report.append((r["f_hydrostatic"] <= r["f_peak"] <= r["f_asakura"],
+                           f"H = {100 * r['H']:.1f} cm: peak force between the hydrostatic and Asakura estimates "
+                           f"of the depth in front of the structure (no incident run given)"))
         report.append((r["status"] == "completed", f"H = {100 * r['H']:.1f} cm: run completed"))
+        if "incident_outdir" in r:
+            report.append((summary(r["incident_outdir"])["status"] == "completed",
+                           f"H = {100 * r['H']:.1f} cm: incident run completed"))
     return {"rows": rows, "report": report}
