@@ -2,6 +2,7 @@
 """The paper's Fig. 9 for flume runs: wave gauges, gauge pressure and force, peaks against H.
 
 usage: scripts/plot_flume.py OUTDIR [OUTDIR...] [-o PNG] [--structure-height 0.035] [--width B]
+                             [--incident DIR [DIR...]]
 Each OUTDIR is a run of input/flume_2d.yaml (or flume_3d_slab.yaml with --width = its slab
 width) with one wave height (--set wave_makers.0.height=...). Reads probes.csv (wave gauges:
 columns starting with "gauge"; the pressure probe p_front) and bodies.csv (the force on the
@@ -9,7 +10,8 @@ fixed structure), and the wave height from the scene text stored in the particle
 Panels: surface elevation at the gauges in the flume; inundation depth on the apron; gauge
 pressure and horizontal force (0.05 s averages, as the paper reports its pressure); peak
 pressure against H, which the paper shows to grow monotonically; peak force against H between
-the hydrostatic and Asakura estimates (tests/validation/tsunagi_results.py, flume_loads).
+the hydrostatic and Asakura estimates (tests/validation/tsunagi_results.py, flume_loads), of
+the incident inundation depth when --incident gives the runs without the structure.
 """
 import argparse
 import os
@@ -33,8 +35,10 @@ def main(argv=None):
     ap.add_argument("-o", "--output")
     ap.add_argument("--structure-height", type=float, default=0.035)
     ap.add_argument("--width", type=float)
+    ap.add_argument("--incident", nargs="+", metavar="DIR", help="the same waves without the structure")
     args = ap.parse_args(argv)
-    loads = tr.flume_loads(args.outdirs, structure_height=args.structure_height, width=args.width)
+    loads = tr.flume_loads(args.outdirs, structure_height=args.structure_height, width=args.width,
+                           incident=args.incident)
     rows = loads["rows"]
     fig, axs = plt.subplots(3, 2, figsize=(13, 11))
     (ax_g, ax_a), (ax_p, ax_f), (ax_ph, ax_fh) = axs
@@ -47,6 +51,10 @@ def main(argv=None):
                 ax_g.plot(t, 100 * pr[name], style, lw=0.8, label=f"{label}, {name}")
         if "gauge_apron" in pr:
             ax_a.plot(t, 100 * tr.moving_average(t, pr["gauge_apron"], 0.05), label=label)
+        if "incident_outdir" in r:
+            pi = tr.read_csv(os.path.join(r["incident_outdir"], "probes.csv"))
+            ax_a.plot(pi["time"], 100 * tr.moving_average(pi["time"], pi["gauge_apron"], 0.05), ":",
+                      color=ax_a.lines[-1].get_color(), label=f"{label}, without the structure")
         line, = ax_p.plot(t, tr.moving_average(t, pr["p_front"], 0.05), label=label)
         bd = tr.read_csv(os.path.join(r["outdir"], "bodies.csv"))
         sel = np.array([b == "structure" for b in bd["body"]])
@@ -62,10 +70,12 @@ def main(argv=None):
     ax_ph.set(xlabel="incident wave height H [cm]", ylabel="peak pressure [Pa]",
               title="peak gauge pressure against H (paper Fig. 9)")
     ax_fh.plot(Hs, [r["f_peak"] for r in rows], "o-", label="tsunagi, peak")
-    ax_fh.plot(Hs, [r["f_hydrostatic"] for r in rows], "v--", label="hydrostatic over h_b: rho g eta^2 B / 2 (eta < h_b), rho g (eta h_b - h_b^2/2) B")
-    ax_fh.plot(Hs, [r["f_asakura"] for r in rows], "^--", label="Asakura rho g (3 eta h_b - h_b^2/2) B")
+    suffix = "_incident" if all("eta_incident" in r for r in rows) else ""
+    ax_fh.plot(Hs, [r["f_hydrostatic" + suffix] for r in rows], "v--", label="hydrostatic over h_b: rho g eta^2 B / 2 (eta < h_b), rho g (eta h_b - h_b^2/2) B")
+    ax_fh.plot(Hs, [r["f_asakura" + suffix] for r in rows], "^--", label="Asakura rho g (3 eta h_b - h_b^2/2) B")
     ax_fh.set(xlabel="incident wave height H [cm]", ylabel=f"peak force [{unit}]",
-              title="peak force against H, eta = simulated inundation depth")
+              title="peak force against H, eta = " + ("incident inundation depth (no structure)" if suffix
+                                                     else "simulated inundation depth"))
     for ax in axs.flat:
         ax.grid(alpha=0.3)
         if ax.lines:
