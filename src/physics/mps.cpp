@@ -135,7 +135,8 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
   const double re2 = c.re * c.re;
   const double lapCoef = 2.0 * c.dim / (c.lambda * c.n0);
   double diag = pp.density * pp.compressibility / (pp.dt * pp.dt);
-  Vec3 moment;  // sum_j w_ij r_ij
+  const bool surfaceRow = pp.extrapolatedSurface && p.surface[i];
+  Vec3 moment;  // sum_j w_ij r_ij, only a surface row needs it
   for (const std::uint32_t j : nl.of(i)) {
     if (!hasPressure(p.kind[j])) continue;
     const Vec3 rij = p.position[j] - p.position[i];
@@ -144,13 +145,13 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
     const double w = weight(std::sqrt(r2), c.re);
     const double a = lapCoef * w;
     diag += a;
-    moment += rij * w;
+    if (surfaceRow) moment += rij * w;
     if (p.ppeRow[j] >= 0) {
       row.columns.push_back(p.ppeRow[j]);
       row.values.push_back(-a);
     }
   }
-  if (pp.extrapolatedSurface && p.surface[i]) {
+  if (surfaceRow) {
     row.diagonal = diag + lapCoef * (2.0 / c.l0) * norm(moment);
     row.rhs = 0;
     return;
