@@ -3,7 +3,7 @@
 # seawall 0.46 m high at 14 m from the piston wave maker; the apron behind it at the seawall's
 # crest; on the apron, 0.5 m behind the wall, a fixed rectangular structure 0.035 m high and
 # 0.05 m long (2300 kg/m^3); a pressure gauge on its front face 0.01 m above its base
-# (0.05 s averages, sampled every step); wave gauges 2.0 m and 4.0 m from the paddle,
+# (0.05 s averages, sampled every step); wave gauges 2.0 m, 4.0 m and 8.0 m from the paddle,
 # one 0.1 m before the seawall and one on the apron 5 cm in front of the structure (the
 # inundation depth).
 # Waves: H = 0.030 (here), 0.039, 0.048 m with --set wave_makers.0.height=0.039.
@@ -36,6 +36,7 @@ probes:
   - {name: p_front, type: pressure, position: [14.5, 0.025, 0.47], window: 0.05}
   - {name: gauge_2m, type: wave_gauge, x: 2.0, y: 0.025, still_level: 0.45, width: 0.1}
   - {name: gauge_4m, type: wave_gauge, x: 4.0, y: 0.025, still_level: 0.45, width: 0.1}
+  - {name: gauge_8m, type: wave_gauge, x: 8.0, y: 0.025, still_level: 0.45, width: 0.1}     # the celerity's second gauge
   - {name: gauge_wall, type: wave_gauge, x: 13.9, y: 0.025, still_level: 0.45}
   - {name: gauge_apron, type: wave_gauge, x: 14.45, y: 0.025, bed: 0.46, still_level: 0.46}   # inundation depth in front of the structure
 output: {directory: out/flume_3d_slab}

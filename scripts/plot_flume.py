@@ -42,13 +42,14 @@ def main(argv=None):
     rows = loads["rows"]
     fig, axs = plt.subplots(3, 2, figsize=(13, 11))
     (ax_g, ax_a), (ax_p, ax_f), (ax_ph, ax_fh) = axs
-    for r in rows:
+    for n, r in enumerate(rows):
         label = f"H = {100 * r['H']:.1f} cm"
         pr = tr.read_csv(os.path.join(r["outdir"], "probes.csv"))
         t = pr["time"]
-        for name, style in (("gauge_2m", "-"), ("gauge_4m", ":"), ("gauge_wall", "--")):
+        # The gauges the criteria read: crest at 2 m, celerity to 8 m; and the one at the seawall.
+        for name, style in (("gauge_2m", "-"), ("gauge_8m", ":"), ("gauge_wall", "--")):
             if name in pr:
-                ax_g.plot(t, 100 * pr[name], style, lw=0.8, label=f"{label}, {name}")
+                ax_g.plot(t, 100 * pr[name], style, lw=0.8, color=f"C{n}", label=f"{label}, {name}")
         if "gauge_apron" in pr:
             ax_a.plot(t, 100 * tr.moving_average(t, pr["gauge_apron"], 0.05), label=label)
         if "incident_outdir" in r:

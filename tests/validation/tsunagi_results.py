@@ -310,13 +310,15 @@ def _fit_sech2(t, eta, t_guess, kappa_guess, halfwidth):
 
 def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), ("gauge_4m", 4.0)), g=9.81,
                   crest_tolerance=0.05, celerity_tolerance=0.03, trailing_tolerance=0.10):
-    """The wave of a piston wave maker at two wave gauges (issue #6's criteria):
-    crest height at the first gauge within 5 % of H; celerity between the gauges within 3 % of
-    sqrt(g (h + H)); trailing oscillation at the first gauge below 10 % of H.
+    """The wave of a piston wave maker at two or more wave gauges (issue #6's criteria):
+    crest height at the first gauge within 5 % of H; celerity between the first and the last
+    gauge within 3 % of sqrt(g (h + H)); trailing oscillation at the first gauge below 10 % of H.
     Crest height and time come from a sech^2 fit over one theoretical half-width (the time
     sech^2 takes to fall to 1/4) around the smoothed maximum; the trailing oscillation is the
     largest |eta| of a 0.1 s moving average from two half-widths after the crest to the end
-    of the record. error = |crest - H| / H, the headline; all three are reported."""
+    of the record. The celerity between the first and each intermediate gauge is reported, not
+    checked: a crest time is uncertain by a fixed few hundredths of a second, so the longest
+    baseline measures the celerity best. error = |crest - H| / H, the headline; all are reported."""
     H, h = height, depth
     pr = read_csv(os.path.join(outdir, "probes.csv"))
     t = pr["time"]
@@ -332,8 +334,14 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
         a, tc, kap = _fit_sech2(t, eta, t[i], k * c, halfwidth)
         fits.append({"name": name, "x": x, "crest": a, "time": tc, "kappa": kap, "raw_max": float(eta.max()),
                      "smooth": smooth})
-    f1, f2 = fits[0], fits[1]
-    celerity = (f2["x"] - f1["x"]) / (f2["time"] - f1["time"])
+    if len(fits) < 2:
+        raise ValueError("solitary_wave needs at least two gauges for the celerity")
+    f1, f2 = fits[0], fits[-1]
+
+    def celerity_between(a, b):
+        return (b["x"] - a["x"]) / (b["time"] - a["time"])
+
+    celerity = celerity_between(f1, f2)
     after = t > f1["time"] + 2 * halfwidth
     tail = f1["smooth"][after][n_avg:-n_avg] if after.sum() > 3 * n_avg else np.array([])
     trailing = float(np.max(np.abs(tail))) if tail.size else float("nan")
@@ -344,14 +352,22 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
         report.append((None, f"  {f['name']} (x = {f['x']} m): fitted crest {f['crest']:.5f} m "
                              f"({100 * (f['crest'] - H) / H:+.1f} % of H) at t = {f['time']:.4f} s, width "
                              f"{f['kappa'] / (k * c):.3f} of theory; largest sample {f['raw_max']:.5f} m"))
-    report.append((None, f"  celerity {celerity:.4f} m/s ({100 * cel_err:+.1f} %); trailing |eta| (0.1 s average) "
+    for f in fits[1:-1]:
+        ci = celerity_between(f1, f)
+        report.append((None, f"  celerity {f1['name']} to {f['name']} {ci:.4f} m/s ({100 * (ci - c) / c:+.1f} %; "
+                             f"reported, not checked)"))
+    report.append((None, f"  celerity {f1['name']} to {f2['name']} {celerity:.4f} m/s ({100 * cel_err:+.1f} %); "
+                         f"trailing |eta| (0.1 s average) "
                          f"max {trailing:.5f} m ({100 * trailing / H:.1f} % of H) over t > {f1['time'] + 2 * halfwidth:.2f} s"))
     report += [(abs(crest_err) <= crest_tolerance, f"crest at the first gauge within {crest_tolerance:.0%} of H"),
-               (abs(cel_err) <= celerity_tolerance, f"celerity within {celerity_tolerance:.0%} of sqrt(g (h + H))"),
+               (abs(cel_err) <= celerity_tolerance,
+                f"celerity from {f1['name']} to {f2['name']} within {celerity_tolerance:.0%} of sqrt(g (h + H))"),
                (trailing <= trailing_tolerance * H, f"trailing oscillation below {trailing_tolerance:.0%} of H"),
                (summary(outdir)["status"] == "completed", "run completed")]
     return {"error": abs(crest_err), "signed_error": crest_err, "tolerance": crest_tolerance,
-            "celerity_error": cel_err, "trailing": trailing / H, "crest": f1["crest"], "report": report}
+            "celerity_error": cel_err,
+            "celerity_errors": {f["name"]: (celerity_between(f1, f) - c) / c for f in fits[1:]},
+            "trailing": trailing / H, "crest": f1["crest"], "report": report}
 
 
 def scene_value(outdir, pattern, default=float("nan")):
