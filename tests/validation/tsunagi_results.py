@@ -308,6 +308,13 @@ def _fit_sech2(t, eta, t_guess, kappa_guess, halfwidth):
     return best[:3]
 
 
+def fit_crest(t, eta, kappa_guess, halfwidth):
+    """The crest of one gauge record: the sech^2 fit (_fit_sech2) around the maximum of its
+    centred 0.1 s moving average. Returns (A, tc, kappa, the moving average)."""
+    smooth = moving_average(t, eta, 0.1, centred=True)
+    return (*_fit_sech2(t, eta, t[int(np.argmax(smooth))], kappa_guess, halfwidth), smooth)
+
+
 def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), ("gauge_4m", 4.0)), g=9.81,
                   crest_tolerance=0.05, celerity_tolerance=0.03, trailing_tolerance=0.10):
     """The wave of a piston wave maker at two or more wave gauges (issue #6's criteria):
@@ -329,9 +336,7 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
     fits = []
     for name, x in gauges:
         eta = pr[name]
-        smooth = moving_average(t, eta, 0.1, centred=True)
-        i = int(np.argmax(smooth))
-        a, tc, kap = _fit_sech2(t, eta, t[i], k * c, halfwidth)
+        a, tc, kap, smooth = fit_crest(t, eta, k * c, halfwidth)
         fits.append({"name": name, "x": x, "crest": a, "time": tc, "kappa": kap, "raw_max": float(eta.max()),
                      "smooth": smooth})
     if len(fits) < 2:
@@ -342,6 +347,7 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
         return (b["x"] - a["x"]) / (b["time"] - a["time"])
 
     celerity = celerity_between(f1, f2)
+    celerity_errors = {f["name"]: (celerity_between(f1, f) - c) / c for f in fits[1:]}
     after = t > f1["time"] + 2 * halfwidth
     tail = f1["smooth"][after][n_avg:-n_avg] if after.sum() > 3 * n_avg else np.array([])
     trailing = float(np.max(np.abs(tail))) if tail.size else float("nan")
@@ -353,9 +359,8 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
                              f"({100 * (f['crest'] - H) / H:+.1f} % of H) at t = {f['time']:.4f} s, width "
                              f"{f['kappa'] / (k * c):.3f} of theory; largest sample {f['raw_max']:.5f} m"))
     for f in fits[1:-1]:
-        ci = celerity_between(f1, f)
-        report.append((None, f"  celerity {f1['name']} to {f['name']} {ci:.4f} m/s ({100 * (ci - c) / c:+.1f} %; "
-                             f"reported, not checked)"))
+        report.append((None, f"  celerity {f1['name']} to {f['name']} {celerity_between(f1, f):.4f} m/s "
+                             f"({100 * celerity_errors[f['name']]:+.1f} %; reported, not checked)"))
     report.append((None, f"  celerity {f1['name']} to {f2['name']} {celerity:.4f} m/s ({100 * cel_err:+.1f} %); "
                          f"trailing |eta| (0.1 s average) "
                          f"max {trailing:.5f} m ({100 * trailing / H:.1f} % of H) over t > {f1['time'] + 2 * halfwidth:.2f} s"))
@@ -366,7 +371,7 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
                (summary(outdir)["status"] == "completed", "run completed")]
     return {"error": abs(crest_err), "signed_error": crest_err, "tolerance": crest_tolerance,
             "celerity_error": cel_err,
-            "celerity_errors": {f["name"]: (celerity_between(f1, f) - c) / c for f in fits[1:]},
+            "celerity_errors": celerity_errors,
             "trailing": trailing / H, "crest": f1["crest"], "report": report}
 
 
