@@ -375,17 +375,25 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
             "trailing": trailing / H, "crest": f1["crest"], "report": report}
 
 
-def scene_value(outdir, pattern, default=float("nan")):
-    """A number from the scene text stored in the run's particle files (regex group 1)."""
-    import re
+def scene_text(outdir):
+    """The scene text a run stored in its particle files (with its --set overrides applied), or
+    in scene.yaml where only a run's small results were kept (scripts/flume_study --archive)."""
     for _, f in particle_files(outdir)[:1]:
         with h5py.File(f, "r") as h:
             text = h.attrs["scene"]
-            text = text.decode() if isinstance(text, bytes) else str(text)
-            m = re.search(pattern, text)
-            if m:
-                return float(m.group(1))
-    return default
+            return text.decode() if isinstance(text, bytes) else str(text)
+    path = os.path.join(outdir, "scene.yaml")
+    if os.path.exists(path):
+        with open(path) as f:
+            return f.read()
+    return ""
+
+
+def scene_value(outdir, pattern, default=float("nan")):
+    """A number from the run's scene text (regex group 1)."""
+    import re
+    m = re.search(pattern, scene_text(outdir))
+    return float(m.group(1)) if m else default
 
 
 def _load_bounds(eta, hb, B, rho, g):
