@@ -24,6 +24,7 @@ namespace tsunagi {
 struct RunOptions {
   std::string outputDirectory;   // overrides output.directory when not empty
   std::string restart;           // "", "latest" or a checkpoint file
+  std::string branch;            // a checkpoint of this scene with bodies, continued without them
   bool checkOnly = false;
   std::vector<std::string> commandLine;  // for provenance
 };
@@ -99,7 +100,8 @@ class Simulation {
   void printCheck();
   void maybeCheckpoint(bool force);
   void writeCheckpoint();
-  void restoreCheckpoint(const std::string& file);
+  /// branch: the checkpoint is of this scene with bodies (--branch); their particles are dropped.
+  void restoreCheckpoint(const std::string& file, bool branch);
   std::string findLatestCheckpoint() const;
 
   MPI_Comm comm_;

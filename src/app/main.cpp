@@ -1,5 +1,5 @@
 // tsunagi: mpirun -n N tsunagi SCENE.yaml [--output DIR] [--set key=value ...] [--check]
-//          [--restart latest|FILE] [--version] [--help] [PETSc options]
+//          [--restart latest|FILE] [--branch FILE] [--version] [--help] [PETSc options]
 #include <mpi.h>
 #include <petscsys.h>
 
@@ -33,6 +33,9 @@ const char* kUsage =
     "                       per rank and a memory estimate, and exit without stepping\n"
     "  --restart latest|FILE  continue from the newest complete checkpoint in the output\n"
     "                       directory, or from FILE\n"
+    "  --branch FILE        start from FILE, a checkpoint of a run of this scene with bodies (the\n"
+    "                       scene given has none): their particles are dropped and the run goes on\n"
+    "                       in --output, which starts with the parent's CSV rows up to FILE's time\n"
     "  --version            print the version and exit\n"
     "  --help               print this help and exit\n"
     "\n"
@@ -44,7 +47,7 @@ const char* kUsage =
     "            70 internal error\n";
 
 struct Args {
-  std::string scene, output, restart, error;
+  std::string scene, output, restart, branch, error;
   std::vector<std::string> overrides;
   bool check = false, version = false, help = false;
   std::vector<char*> petsc;  // argv for PetscInitialize
@@ -69,6 +72,8 @@ Args parseArgs(int argc, char** argv) {
     else if (s.rfind("--output=", 0) == 0) a.output = s.substr(9);
     else if (s == "--restart") a.restart = value("--restart");
     else if (s.rfind("--restart=", 0) == 0) a.restart = s.substr(10);
+    else if (s == "--branch") a.branch = value("--branch");
+    else if (s.rfind("--branch=", 0) == 0) a.branch = s.substr(9);
     else if (s == "--check") a.check = true;
     else if (s == "--version") a.version = true;
     else if (s == "--help" || s == "-h") a.help = true;
@@ -84,6 +89,8 @@ Args parseArgs(int argc, char** argv) {
     else if (a.error.empty()) a.error = "unexpected argument '" + s + "': give one scene file (see --help)";
   }
   if (!a.help && !a.version && a.scene.empty() && a.error.empty()) a.error = "no scene file given (see --help)";
+  if (!a.restart.empty() && !a.branch.empty() && a.error.empty())
+    a.error = "--restart continues a run in its own directory, --branch starts a new one: give one of them";
   a.petsc.push_back(nullptr);
   return a;
 }
@@ -125,6 +132,7 @@ int main(int argc, char** argv) {
       RunOptions opts;
       opts.outputDirectory = args.output;
       opts.restart = args.restart;
+      opts.branch = args.branch;
       opts.checkOnly = args.check;
       for (int i = 0; i < argc; ++i) opts.commandLine.emplace_back(argv[i]);
       Simulation sim(MPI_COMM_WORLD, std::move(scene), opts);

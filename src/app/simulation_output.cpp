@@ -280,6 +280,8 @@ void Simulation::writeSummary(const std::string& status, const std::string& reas
   j.field("status", status).field("reason", reason).field("message", message);
   j.field("scene", scene_.file).field("title", scene_.title).field("ranks", size_).field("dimension", scene_.dimension);
   j.field("spacing_m", scene_.spacing);
+  // A branch's initial energy is its parent's, bodies included (docs/scene.md, checkpoint).
+  if (!options_.branch.empty()) j.field("branched_from", options_.branch);
   j.open("particles");
   static const char* names[] = {"fluid", "wall", "dummy", "rigid"};
   for (int k = 0; k < 4; ++k) j.field(names[k], static_cast<long long>(initialCounts_[k]));
@@ -289,6 +291,8 @@ void Simulation::writeSummary(const std::string& status, const std::string& reas
   j.field("particles_removed", static_cast<long long>(domain_->stats().removedFluid + domain_->stats().removedOther));
   j.field("steps", step_).field("steps_this_run", steps).field("simulated_time", t_).field("end_time", scene_.time.end);
   j.field("wall_time_s", wall);
+  // From t = 0: the wall times of the runs this one restarted from (a branch: its parent's).
+  j.field("wall_time_total_s", wall + wallAtRestart_);
   j.open("stage_wall_time_s");
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s) j.field(stageName(static_cast<Stage>(s)), stageSeconds[s]);
   j.close();

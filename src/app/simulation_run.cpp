@@ -25,10 +25,23 @@ std::string fingerprint(const SceneSpec& s, const std::int64_t counts[4]) {
   return f.str();
 }
 
-/// Keep the rows of a CSV whose first column is <= t (restart: the rows after the
-/// checkpoint will be written again).
-void truncateCsvAfter(const std::string& path, double t) {
-  std::ifstream in(path);
+/// The fingerprint of the scene a checkpoint belongs to, without its bodies: what a scene
+/// without a bodies: block must have to branch from it (rigid particles n3 = 0, no names).
+std::string withoutBodies(const std::string& fp) {
+  std::istringstream in(fp);
+  std::string token, out;
+  while (in >> token) {
+    if (token.rfind("body:", 0) == 0) continue;
+    if (token.rfind("n3=", 0) == 0) token = "n3=0";
+    out += (out.empty() ? "" : " ") + token;
+  }
+  return out;
+}
+
+/// Write to `path` the rows of the CSV `from` whose first column is <= t (restart: the rows
+/// after the checkpoint will be written again; branch: the parent's rows before it).
+void keepCsvRowsUpTo(const std::string& from, const std::string& path, double t) {
+  std::ifstream in(from);
   if (!in) return;
   std::ostringstream kept;
   std::string line;
@@ -99,12 +112,24 @@ int Simulation::run() {
     return kExitIo;
   }
   xdmf_ = std::make_unique<XdmfSeries>(outDir_);
-  const bool restarting = !options_.restart.empty();
+  const bool branching = !options_.branch.empty();
+  const bool restarting = !options_.restart.empty() || branching;
+  // A restart continues the CSVs of its own directory; a branch starts from its parent's.
+  std::string csvSource = outDir_;
   try {
-    if (restarting) {
+    if (branching) {
+      const fs::path parent = fs::path(options_.branch).parent_path().empty() ? fs::path(".")
+                                                                               : fs::path(options_.branch).parent_path();
+      std::error_code ec;
+      if (fs::equivalent(parent, outDir_, ec))
+        throw IoError("--branch '" + options_.branch + "' starts a new run: give an --output other than the "
+                      "checkpoint's directory");
+      csvSource = parent.string();
+      restoreCheckpoint(options_.branch, true);
+    } else if (restarting) {
       std::string file = options_.restart;
       if (file == "latest") file = findLatestCheckpoint();
-      restoreCheckpoint(file);
+      restoreCheckpoint(file, false);
     }
   } catch (const IoError& e) {
     if (rank_ == 0) std::cerr << "tsunagi: error: " << e.what() << "\n";
@@ -112,9 +137,14 @@ int Simulation::run() {
   }
   if (rank_ == 0) {
     auto open = [&](std::ofstream& s, const std::string& name, const std::string& header) {
-      const std::string path = outDir_ + "/" + name;
-      if (restarting && fs::exists(path)) {
-        truncateCsvAfter(path, t_);
+      const std::string path = outDir_ + "/" + name, from = csvSource + "/" + name;
+      std::string parentHeader;
+      if (restarting) {
+        std::ifstream in(from);
+        std::getline(in, parentHeader);
+      }
+      if (restarting && parentHeader == header) {  // a branch's parent may have other columns
+        keepCsvRowsUpTo(from, path, t_);
         s.open(path, std::ios::app);
       } else {
         s.open(path, std::ios::trunc);
@@ -133,7 +163,7 @@ int Simulation::run() {
          "ppe_relative_residual,fluid_volume,fluid_volume_error,kinetic_fluid,potential_fluid,kinetic_bodies,"
          "potential_bodies,energy_total,wave_maker_work,prescribed_work,min_distance_over_l0,max_courant,"
          "particles_removed,imbalance,ghost_fraction");
-    std::cout << "tsunagi " << (restarting ? "restarting" : "running") << " " << scene_.file << " on " << size_
+    std::cout << "tsunagi " << (branching ? "branching" : restarting ? "restarting" : "running") << " " << scene_.file << " on " << size_
               << " rank" << (size_ > 1 ? "s" : "") << ": " << initialTotal_ << " particles, t = " << t_ << " -> "
               << scene_.time.end << " s, output in " << outDir_ << "/\n";
     for (const auto& w : scene_.warnings) std::cout << "warning: " << w << "\n";
@@ -313,7 +343,7 @@ std::string Simulation::findLatestCheckpoint() const {
   return best;
 }
 
-void Simulation::restoreCheckpoint(const std::string& file) {
+void Simulation::restoreCheckpoint(const std::string& file, bool branch) {
   std::vector<std::int64_t> mark;
   try {
     readArray(comm_, file, "complete", mark);
@@ -332,7 +362,13 @@ void Simulation::restoreCheckpoint(const std::string& file) {
   };
   std::string fp;
   for (const auto& [n, v] : attrs.strings) if (n == "fingerprint") fp = v;
-  if (fp != fingerprint(scene_, initialCounts_))
+  if (branch && !scene_.bodies.empty())
+    throw SceneError(scene_.file + ": bodies: --branch continues a checkpoint without its bodies, so the scene "
+                     "given must have none (remove its bodies: block)");
+  if (branch && withoutBodies(fp) != fingerprint(scene_, initialCounts_))
+    throw IoError("checkpoint '" + file + "' belongs to another scene: without its bodies it has '" + withoutBodies(fp) +
+                  "', this scene has '" + fingerprint(scene_, initialCounts_) + "'");
+  if (!branch && fp != fingerprint(scene_, initialCounts_))
     throw IoError("checkpoint '" + file + "' belongs to another scene (it has '" + fp + "', this scene has '" +
                   fingerprint(scene_, initialCounts_) + "')");
   std::vector<std::int64_t> rankCounts, partition;
@@ -360,6 +396,7 @@ void Simulation::restoreCheckpoint(const std::string& file) {
   readField(comm_, file, "group", seg, 1, groups);
   p_ = Particles{};
   for (std::size_t i = 0; i < seg.count; ++i) {
+    if (branch && static_cast<Kind>(kinds[i]) == Kind::Rigid) continue;  // the bodies stay behind
     const std::size_t k = p_.append(ids[i], static_cast<Kind>(kinds[i]), static_cast<std::int32_t>(groups[i]),
                                     {pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]}, {vel[3 * i], vel[3 * i + 1], vel[3 * i + 2]});
     p_.pressure[k] = pres[i];
@@ -377,7 +414,7 @@ void Simulation::restoreCheckpoint(const std::string& file) {
   readArray(comm_, file, "paddles", paddleState);
   readArray(comm_, file, "probe_windows", windows);
   readArray(comm_, file, "probe_values", values);
-  if (bodyState.size() != 25 * bodies_.size() || paddleState.size() != 3 * paddles_.size() || values.size() != probeValues_.size())
+  if ((!branch && bodyState.size() != 25 * bodies_.size()) || paddleState.size() != 3 * paddles_.size() || values.size() != probeValues_.size())
     throw IoError("checkpoint '" + file + "' does not match the scene's bodies, wave makers or probes");
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const double* v = &bodyState[25 * b];

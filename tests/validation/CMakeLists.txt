@@ -59,6 +59,12 @@ add_test(NAME validation.checkpoint_restart COMMAND ${PY} ${V}/check_restart.py 
 set_tests_properties(validation.checkpoint_restart PROPERTIES LABELS "validation;mpi" PROCESSORS 2
                      ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 900)
 
+# --branch: a checkpoint continued without its bodies agrees with the scene run without them
+# from t = 0 (the flume's incident runs branch from the run with the structure).
+add_test(NAME validation.branch_without_bodies COMMAND ${PY} ${V}/check_branch.py ${OUT}/branch)
+set_tests_properties(validation.branch_without_bodies PROPERTIES LABELS "validation;mpi" PROCESSORS 2
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 900)
+
 # Foundation: ParaView's own reader opens a real run's particles.xmf (default scene, 2 ranks).
 tsunagi_validation(paraview_default_scene 2 --scene ${IN}/default.yaml --out ${OUT}/paraview_default
   --set time.end=0.004 --set time.output_interval=0.002 -- ${V}/check_paraview.py {out})

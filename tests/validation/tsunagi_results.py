@@ -445,7 +445,7 @@ def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81,
         row = {"outdir": outdir, "H": H, "status": s.get("status"), "p_peak": float(np.max(p_avg)),
                "p_peak_time": float(pr["time"][int(np.argmax(p_avg))]), "eta": eta, "f_peak": float(f_avg[i]),
                "f_peak_time": float(tb[i]), "f_raw_peak": float(np.max(fx)), "f_hydrostatic": f_h,
-               "f_asakura": f_a, "width": B, "particles": s.get("particles_start"), "wall": s.get("wall_time_s"),
+               "f_asakura": f_a, "width": B, "particles": s.get("particles_start"), "wall": s.get("wall_time_total_s", s.get("wall_time_s")),
                "ranks": s.get("ranks"), "spacing": s.get("spacing_m")}
         if incident is not None:
             if round(H, 6) not in incident_eta:
