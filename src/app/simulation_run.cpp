@@ -118,8 +118,8 @@ int Simulation::run() {
   std::string csvSource = outDir_;
   try {
     if (branching) {
-      const fs::path parent = fs::path(options_.branch).parent_path().empty() ? fs::path(".")
-                                                                               : fs::path(options_.branch).parent_path();
+      fs::path parent = fs::path(options_.branch).parent_path();
+      if (parent.empty()) parent = ".";
       std::error_code ec;
       if (fs::equivalent(parent, outDir_, ec))
         throw IoError("--branch '" + options_.branch + "' starts a new run: give an --output other than the "
