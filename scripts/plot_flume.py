@@ -51,12 +51,12 @@ def main(argv=None):
             if name in pr:
                 ax_g.plot(t, 100 * pr[name], style, lw=0.8, color=f"C{n}", label=f"{label}, {name}")
         if "gauge_apron" in pr:
-            ax_a.plot(t, 100 * tr.moving_average(t, pr["gauge_apron"], 0.05), label=label)
+            ax_a.plot(t, 100 * tr.probe_average(r["outdir"], pr, "gauge_apron", 0.05), label=label)
         if "incident_outdir" in r:
             pi = tr.read_csv(os.path.join(r["incident_outdir"], "probes.csv"))
-            ax_a.plot(pi["time"], 100 * tr.moving_average(pi["time"], pi["gauge_apron"], 0.05), ":",
+            ax_a.plot(pi["time"], 100 * tr.probe_average(r["incident_outdir"], pi, "gauge_apron", 0.05), ":",
                       color=ax_a.lines[-1].get_color(), label=f"{label}, without the structure")
-        line, = ax_p.plot(t, tr.moving_average(t, pr["p_front"], 0.05), label=label)
+        line, = ax_p.plot(t, tr.probe_average(r["outdir"], pr, "p_front", 0.05), label=label)
         bd = tr.read_csv(os.path.join(r["outdir"], "bodies.csv"))
         sel = np.array([b == "structure" for b in bd["body"]])
         ax_f.plot(bd["time"][sel], tr.moving_average(bd["time"][sel], bd["fx"][sel], 0.05), color=line.get_color(),

@@ -26,6 +26,11 @@ endforeach()
 tsunagi_validation(floating_2d_eq14_rho600 1 --scene ${IN}/floating_body_2d.yaml --out ${OUT}/floating_2d_eq14_600
   --set bodies.0.density=600 --set mps.coupling=velocity -- ${V}/check_floating.py {out} --tolerance 0.03)  # paper: eq. 14 about 3 %
 
+# The analysis's 0.05 s averages are windows of time on the solver's changing step, and a probe
+# the solver already averages is not averaged again (analytic records and the archived flume run).
+add_test(NAME validation.analysis_averages COMMAND ${PY} ${V}/check_averages.py)
+set_tests_properties(validation.analysis_averages PROPERTIES LABELS validation TIMEOUT 120)
+
 # The post-processing scripts: plot_bodies/probes/diagnostics on two tiny runs of 0.05 s (a
 # floating body at the scene's l0, whose 0.41 m tank fits only l0 = 0.01 m / n, and a hydrostatic
 # tank at l0 = 0.02 m); each PNG must be written and non-empty.

@@ -281,13 +281,47 @@ def floating(outdir, tolerance=0.02, settle_from=1.5, fluid_density=1000.0):
 
 
 def moving_average(t, v, window, centred=False):
-    """Average over `window` seconds of a uniformly sampled record: trailing (the paper's
-    0.05 s pressure averages), or centred over an odd number of samples (to locate a crest)."""
-    dt = float(np.median(np.diff(t))) if len(t) > 1 else window
-    n = max(1, int(round(window / dt)))
+    """Average over `window` seconds of a record sampled every step: trailing over
+    (t_i - window, t_i] (the paper's 0.05 s pressure averages), or centred over
+    [t_i - window/2, t_i + window/2] (to locate a crest). A window of time, not of samples:
+    the solver's step shrinks where the flow is fast (at the flume's impact by 40 %), so a
+    fixed number of samples would average over less time exactly there. Each sample weighs the
+    step that led to it, t_i - t_(i-1), as the solver's own probe windows do; near the ends of
+    the record the centred window holds what there is."""
+    t = np.asarray(t, dtype=float)
+    v = np.asarray(v, dtype=float)
+    if len(t) < 2:
+        return v.copy()
+    w = np.diff(t, prepend=t[0] - (t[1] - t[0]))
+    cw = np.concatenate(([0.0], np.cumsum(w)))
+    cvw = np.concatenate(([0.0], np.cumsum(v * w)))
+    eps = 1e-12 * max(1.0, abs(float(t[-1])))
     if centred:
-        return np.convolve(v, np.ones(n | 1) / (n | 1), mode="same")
-    return np.convolve(v, np.ones(n) / n, mode="full")[: len(v)]
+        lo = np.searchsorted(t, t - 0.5 * window - eps, side="left")
+        hi = np.searchsorted(t, t + 0.5 * window + eps, side="right")
+    else:
+        lo = np.searchsorted(t, t - window + eps, side="right")
+        hi = np.arange(1, len(t) + 1)
+    return (cvw[hi] - cvw[lo]) / (cw[hi] - cw[lo])
+
+
+def probe_average(outdir, probes, name, window):
+    """The `window` s trailing average of probe `name` of a run: as probes.csv holds it when the
+    scene already has the solver average that probe over the same window (`window:` of a
+    pressure probe), else averaged here. Another solver window is an error, not a silent
+    average of an average."""
+    import yaml
+    solver_window = 0.0
+    scene = yaml.safe_load(scene_text(outdir) or "{}") or {}
+    for spec in scene.get("probes") or []:
+        if isinstance(spec, dict) and spec.get("name") == name:
+            solver_window = float(spec.get("window", 0.0) or 0.0)
+    if solver_window == 0.0:
+        return moving_average(probes["time"], probes[name], window)
+    if abs(solver_window - window) <= 1e-9:
+        return np.asarray(probes[name], dtype=float)
+    raise ValueError(f"{outdir}: probe {name} is averaged by the solver over {solver_window} s, "
+                     f"not the {window} s asked for")
 
 
 def _fit_sech2(t, eta, t_guess, kappa_guess, halfwidth):
@@ -332,7 +366,6 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
     c = math.sqrt(g * (h + H))
     k = math.sqrt(3 * H / (4 * h ** 3))
     halfwidth = 1.32 / (k * c)  # s: sech^2 falls to 1/4 at k x = 1.32
-    n_avg = max(1, int(round(0.1 / float(np.median(np.diff(t)))))) | 1
     fits = []
     for name, x in gauges:
         eta = pr[name]
@@ -349,7 +382,7 @@ def solitary_wave(outdir, height=0.048, depth=0.45, gauges=(("gauge_2m", 2.0), (
     celerity = celerity_between(f1, f2)
     celerity_errors = {f["name"]: (celerity_between(f1, f) - c) / c for f in fits[1:]}
     after = t > f1["time"] + 2 * halfwidth
-    tail = f1["smooth"][after][n_avg:-n_avg] if after.sum() > 3 * n_avg else np.array([])
+    tail = f1["smooth"][after & (t <= t[-1] - 0.05)]  # the last 0.05 s: a half-empty centred window
     trailing = float(np.max(np.abs(tail))) if tail.size else float("nan")
     crest_err = (f1["crest"] - H) / H
     cel_err = (celerity - c) / c
@@ -425,7 +458,7 @@ def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81,
     for d in incident or []:
         pr = read_csv(os.path.join(d, "probes.csv"))
         H = scene_value(d, r"height:\s*([0-9.eE+-]+)")
-        incident_eta[round(H, 6)] = (float(np.max(moving_average(pr["time"], pr[inundation], window))), d)
+        incident_eta[round(H, 6)] = (float(np.max(probe_average(d, pr, inundation, window))), d)
     rows = []
     for outdir in outdirs:
         s = summary(outdir)
@@ -435,8 +468,8 @@ def flume_loads(outdirs, structure_height=0.035, width=None, rho=1000.0, g=9.81,
         sel = np.array([b == body for b in bd["body"]])
         tb, fx = bd["time"][sel], bd["fx"][sel]
         B = width if width is not None else (1.0 if s.get("dimension") == 2 else float("nan"))
-        p_avg = moving_average(pr["time"], pr[pressure], window)
-        eta_avg = moving_average(pr["time"], pr[inundation], window)
+        p_avg = probe_average(outdir, pr, pressure, window)
+        eta_avg = probe_average(outdir, pr, inundation, window)
         f_avg = moving_average(tb, fx, window)
         eta = float(np.max(eta_avg))
         hb = structure_height
