@@ -6,8 +6,8 @@ shrinks by about 40 % at the flume's impact).
 - Trailing 0.05 s average of v = t over steps of 2.0e-3 s, then 1.0e-3 s: each sample weighs
   its step, so the average is the right Riemann sum of the mean of t over (t_i - 0.05, t_i],
   t_i - 0.025 + dt/2 once the window holds only one step size. Tolerance 1e-9 s: round-off
-  only. A window of a fixed number of samples (25 = 0.05 s over the median step) would give
-  t_i - 0.0125 + ... on the fine steps, 0.0125 s off.
+  only. A window of a fixed number of samples fails one of the two: here it would take 50
+  (0.05 s over the median step, 1.0e-3 s), 0.1 s on the coarse steps, 0.025 s off.
 - Centred 0.1 s average of v = t: t_i itself inside the record, where the window is full and
   the steps are uniform (tolerance 1e-9); of v = 1, exactly 1 everywhere, even at the ends.
 - probe_average on the archived l0 = 0.005 m run of the 3.0 cm wave (docs/data): its p_front
