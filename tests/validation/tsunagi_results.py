@@ -1,5 +1,6 @@
 """Reading tsunagi outputs (particle files, CSVs, summary.json) for validation checks."""
 import csv
+import functools
 import glob
 import json
 import math
@@ -305,17 +306,22 @@ def moving_average(t, v, window, centred=False):
     return (cvw[hi] - cvw[lo]) / (cw[hi] - cw[lo])
 
 
+@functools.lru_cache(maxsize=None)
+def _solver_windows(outdir):
+    """{probe name: the solver's averaging window in s} from the run's scene (0: none); parsed
+    once per run, as the loads, the incident runs and the plots all ask for it."""
+    import yaml
+    scene = yaml.safe_load(scene_text(outdir) or "{}") or {}
+    return {spec["name"]: float(spec.get("window", 0.0) or 0.0)
+            for spec in scene.get("probes") or [] if isinstance(spec, dict) and "name" in spec}
+
+
 def probe_average(outdir, probes, name, window):
     """The `window` s trailing average of probe `name` of a run: as probes.csv holds it when the
     scene already has the solver average that probe over the same window (`window:` of a
     pressure probe), else averaged here. Another solver window is an error, not a silent
     average of an average."""
-    import yaml
-    solver_window = 0.0
-    scene = yaml.safe_load(scene_text(outdir) or "{}") or {}
-    for spec in scene.get("probes") or []:
-        if isinstance(spec, dict) and spec.get("name") == name:
-            solver_window = float(spec.get("window", 0.0) or 0.0)
+    solver_window = _solver_windows(outdir).get(name, 0.0)
     if solver_window == 0.0:
         return moving_average(probes["time"], probes[name], window)
     if abs(solver_window - window) <= 1e-9:
