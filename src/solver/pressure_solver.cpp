@@ -144,8 +144,12 @@ PpeResult PressureSolver::solve(Particles& p, const NeighbourList& nl, const Mps
 
   if (clock) clock->start(Stage::AmgSetup);
   // The number of unknowns changes as particles reach or leave the free surface; the
-  // preconditioner must then be rebuilt from scratch.
-  if (local != lastLocal_ || rows.global != lastGlobal_) TSUNAGI_PETSC(KSPReset(ksp_));
+  // preconditioner must then be rebuilt from scratch. KSPReset also drops the viewers the
+  // options made (-ppe_ksp_view printed nothing after it), so the options are read again.
+  if (lastLocal_ >= 0 && (local != lastLocal_ || rows.global != lastGlobal_)) {
+    TSUNAGI_PETSC(KSPReset(ksp_));
+    TSUNAGI_PETSC(KSPSetFromOptions(ksp_));
+  }
   lastLocal_ = local;
   lastGlobal_ = rows.global;
   TSUNAGI_PETSC(KSPSetOperators(ksp_, A_, A_));

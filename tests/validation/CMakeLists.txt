@@ -19,12 +19,16 @@ tsunagi_validation(rigid_translation 1 --scene ${IN}/rigid_translation.yaml --ou
   -- ${V}/check_rigid.py translation {out})
 tsunagi_validation(rigid_rotation 2 --scene ${IN}/rigid_rotation.yaml --out ${OUT}/rigid_rotation
   -- ${V}/check_rigid.py rotation {out})
+# At dt_max = 2e-3 s, twice the scene's step (the acceleration limit 0.1 sqrt(l0/g) is 3.2 ms
+# here), to halve CI time. Height errors measured: +0.12, -0.01, +1.00 % (rho 200, 600, 800;
+# eq. 15) and +0.62 % (eq. 14); at the scene's 1e-3 s -0.04, -0.14, +0.54 and +0.25 %.
 foreach(rho 200 600 800)
   tsunagi_validation(floating_2d_eq15_rho${rho} 1 --scene ${IN}/floating_body_2d.yaml --out ${OUT}/floating_2d_eq15_${rho}
-    --set bodies.0.density=${rho} -- ${V}/check_floating.py {out})
+    --set bodies.0.density=${rho} --set time.dt_max=2e-3 -- ${V}/check_floating.py {out})
 endforeach()
 tsunagi_validation(floating_2d_eq14_rho600 1 --scene ${IN}/floating_body_2d.yaml --out ${OUT}/floating_2d_eq14_600
-  --set bodies.0.density=600 --set mps.coupling=velocity -- ${V}/check_floating.py {out} --tolerance 0.03)  # paper: eq. 14 about 3 %
+  --set bodies.0.density=600 --set mps.coupling=velocity --set time.dt_max=2e-3
+  -- ${V}/check_floating.py {out} --tolerance 0.03)  # paper: eq. 14 about 3 %
 
 # The analysis's 0.05 s averages are windows of time on the solver's changing step, and a probe
 # the solver already averages is not averaged again (analytic records and the archived flume run).
@@ -86,9 +90,10 @@ tsunagi_validation(dam_break_3d_slab 2 --scene ${IN}/dam_break_3d_slab.yaml --ou
 # Tolerance 4 % at l0 = 0.02 m (the body is 5 particles high): the zero-pressure level of MPS
 # lies l0/2 below the volume-based still level, a first-order error (validation.buoyancy:
 # 3.5 % at 5 particles of draft, 0.13 % at 10); the paper's 2 % claim is for l0 = 0.01 m,
-# reported in docs/validation.md.
+# reported in docs/validation.md. At dt_max = 2e-3 s (the scene's 1e-3 s costs twice the CI
+# time; the acceleration limit is 4.5 ms): measured -1.73 % (at 1e-3 s: -2.97 %).
 tsunagi_validation(floating_3d_coarse_eq15_rho600 2 --scene ${IN}/floating_body_3d_coarse.yaml
-  --out ${OUT}/floating_3d_coarse -- ${V}/check_floating.py {out} --tolerance 0.04)
+  --out ${OUT}/floating_3d_coarse --set time.dt_max=2e-3 -- ${V}/check_floating.py {out} --tolerance 0.04)
 
 # A full disk during output: clear error, exit 4, earlier outputs intact (mounts a tmpfs).
 add_test(NAME validation.write_failure_full_disk COMMAND ${PY} ${V}/check_write_failure.py ${OUT}/write_failure)
@@ -108,11 +113,14 @@ endforeach()
 # The piston wave maker's solitary wave in a short 2D flume at the paper's depth (h = 0.45 m,
 # H = 0.048 m, l0 = h/30), with the corrected gradient, particle shifting and collisions from
 # 0.9 l0: the issue's three criteria (crest within 5 % of H at 2.0 m, celerity within 3 %,
-# trailing elevation below 10 % of H). Measured on 2 ranks: -1.0 %, -2.8 %, 5.0 % of H
-# (docs/validation.md, "Solitary wave"). The celerity's margin is the smallest; the gauges'
-# noise, not the tolerance, is what a regression would show first.
+# trailing elevation below 10 % of H). At dt_max = 2e-3 s (the scene's 1e-3 s costs twice the
+# CI time), measured on 2 ranks: crest +0.2 %, celerity +2.2 %, trailing 6.6 % of H; at 1e-3 s
+# -1.0 %, -2.8 %, 5.0 % (docs/validation.md, "Solitary wave"); at 3.9e-3 s (the acceleration
+# limit) the wave decays, crest -3.3 % at 2 m and -11 % at 4 m, celerity -3.6 %: FAIL. The
+# celerity's margin is the smallest; the gauges' noise, not the tolerance, is what a
+# regression would show first.
 tsunagi_validation(solitary_wave_2d 2 --scene ${IN}/solitary_wave_2d.yaml --out ${OUT}/solitary_wave_2d
-  -- ${V}/check_solitary.py {out} --height 0.048 --depth 0.45
+  --set time.dt_max=2e-3 -- ${V}/check_solitary.py {out} --height 0.048 --depth 0.45
   --gauges gauge_2m:2.0,gauge_4m:4.0)
 
 # The benchmark script works (a tiny run; speed is measured by scripts/bench, never by tests).
@@ -120,9 +128,10 @@ add_test(NAME bench.quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench --quick --
          --out ${CMAKE_CURRENT_BINARY_DIR}/bench_quick/performance.md --workdir ${CMAKE_CURRENT_BINARY_DIR}/bench_quick)
 set_tests_properties(bench.quick PROPERTIES LABELS bench PROCESSORS 2 ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 300)
 
-# Error against run time: scripts/validate --quick runs every validation case over a short
-# ladder of resolutions (and one 2-rank run) and fails if any error exceeds its tolerance.
+# Error against run time: scripts/validate --quick runs the validation cases (the primary
+# variant, 1 rank, the solitary wave left to validation.solitary_wave_2d) over two resolutions,
+# writes the report and its plots, and fails if a checked error exceeds its tolerance.
 add_test(NAME validation.validate_quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/validate --quick
          --exe $<TARGET_FILE:tsunagi> --work ${CMAKE_CURRENT_BINARY_DIR}/validate_quick)
-set_tests_properties(validation.validate_quick PROPERTIES LABELS validation PROCESSORS 2
+set_tests_properties(validation.validate_quick PROPERTIES LABELS validation PROCESSORS 1
                      ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 1200)

@@ -33,7 +33,7 @@ exe = os.environ.get("TSUNAGI_EXE", "tsunagi")
 scenes = {"dam_break": ("dam_break_2d.yaml", ["time.end=0.2"]),
           "dam_break_regularised": ("dam_break_2d.yaml", ["time.end=0.2", "mps.gradient_correction=true",
                                                           "mps.shifting=2"]),
-          "floating": ("floating_body_2d.yaml", ["time.end=2.5", "output.particles=false"]),
+          "floating": ("floating_body_2d.yaml", ["time.end=2.5", "time.dt_max=2e-3", "output.particles=false"]),
           "hydrostatic": ("hydrostatic_2d.yaml", ["output.particles=false"]),
           "hydrostatic_extrapolated": ("hydrostatic_2d.yaml", ["output.particles=false", "mps.gradient_correction=true",
                                                               "mps.surface_pressure=extrapolated"])}
