@@ -11,8 +11,11 @@ function(tsunagi_validation name ranks)
                        ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 900)
 endfunction()
 
+# The hydrostatic tanks (2D here, 3D below) at dt_max = 2e-3 s, twice their scenes' step, to halve
+# CI time; measured +1.30 / +1.69 % (2D; +1.25 / +1.53 % at 1e-3 s) and -2.08 / -2.24 % (3D;
+# -2.19 / -2.71 % at 1e-3 s) against the checker's 3 %.
 tsunagi_validation(hydrostatic_2d 2 --scene ${IN}/hydrostatic_2d.yaml --out ${OUT}/hydrostatic_2d
-  -- ${V}/check_hydrostatic.py {out} --depth 0.3 --probes p_bottom:0.05,p_mid:0.15)
+  --set time.dt_max=2e-3 -- ${V}/check_hydrostatic.py {out} --depth 0.3 --probes p_bottom:0.05,p_mid:0.15)
 tsunagi_validation(dam_break_2d 2 --scene ${IN}/dam_break_2d.yaml --out ${OUT}/dam_break_2d
   -- ${V}/check_dam_break.py {out})
 tsunagi_validation(rigid_translation 1 --scene ${IN}/rigid_translation.yaml --out ${OUT}/rigid_translation
@@ -84,7 +87,7 @@ tsunagi_validation(buoyancy_fixed_body_2d 2 --scene ${IN}/buoyancy_2d.yaml --out
 
 # 3D: hydrostatic tank, dam break in a thin periodic slab, the paper's floating body (coarse).
 tsunagi_validation(hydrostatic_3d 2 --scene ${IN}/hydrostatic_3d.yaml --out ${OUT}/hydrostatic_3d
-  --set time.end=0.6 -- ${V}/check_hydrostatic.py {out} --depth 0.2 --probes p_bottom:0.05,p_mid:0.1)
+  --set time.end=0.6 --set time.dt_max=2e-3 -- ${V}/check_hydrostatic.py {out} --depth 0.2 --probes p_bottom:0.05,p_mid:0.1)
 tsunagi_validation(dam_break_3d_slab 2 --scene ${IN}/dam_break_3d_slab.yaml --out ${OUT}/dam_break_3d_slab
   -- ${V}/check_dam_break.py {out})
 # Tolerance 4 % at l0 = 0.02 m (the body is 5 particles high): the zero-pressure level of MPS

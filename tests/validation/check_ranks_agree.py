@@ -11,7 +11,7 @@ CASE hydrostatic: the 2D tank's time-averaged probe pressures (t >= 0.3 s) withi
 CASE hydrostatic_extrapolated: the same with mps.gradient_correction and
                  mps.surface_pressure: extrapolated (surface particles are PPE rows, numbered
                  across ranks); both runs must also read within 2 % of rho g (H - z). Measured
-                 -0.5 % and -1.2 %; with P = 0 on the surface particles the 0.15 m probe reads
+                 +0.24 % and +0.19 %; with P = 0 on the surface particles the 0.15 m probe reads
                  3.6 % low (the rho g l0/2 offset, docs/numerics.md "The free-surface pressure").
 The runs differ only in the order of floating-point sums (halo, reductions, the PPE's
 distribution), so any larger difference is a bug in the parallel plumbing. Runs tsunagi
@@ -35,8 +35,13 @@ scenes = {"dam_break": ("dam_break_2d.yaml", ["time.end=0.2"]),
                                                           "mps.shifting=2"]),
           "floating": ("floating_body_2d.yaml", ["time.end=2.5", "time.dt_max=2e-3", "output.particles=false"]),
           "hydrostatic": ("hydrostatic_2d.yaml", ["output.particles=false"]),
-          "hydrostatic_extrapolated": ("hydrostatic_2d.yaml", ["output.particles=false", "mps.gradient_correction=true",
+          "hydrostatic_extrapolated": ("hydrostatic_2d.yaml", ["time.dt_max=2e-3", "output.particles=false",
+                                                              "mps.gradient_correction=true",
                                                               "mps.surface_pressure=extrapolated"])}
+# floating and hydrostatic_extrapolated run at dt_max = 2e-3 s, twice their scenes' step, to
+# halve CI time: what is compared is the two rank counts (measured 0.068 % and 0.0016 %). Plain
+# hydrostatic keeps 1e-3 s: its still water heats up, and at 2e-3 s the ranks differed by
+# 0.053 % (0.009 % at 1e-3 s) against the 0.1 % tolerance.
 scene, sets = scenes[case]
 outs = {}
 ok = True
