@@ -82,6 +82,7 @@ tsunagi_validation(paraview_default_scene 2 --scene ${IN}/default.yaml --out ${O
   --set time.end=0.004 --set time.output_interval=0.002 -- ${V}/check_paraview.py {out})
 
 # A body held still in still water feels its buoyancy (eq. 15 with Cn = 1), at l0 = 0.005 m.
+# Known weakness: its plain-MPS water heats up and the mean is taken in a drift (docs/validation_3d.md).
 tsunagi_validation(buoyancy_fixed_body_2d 2 --scene ${IN}/buoyancy_2d.yaml --out ${OUT}/buoyancy
   --set spacing=0.005 --set time.dt_max=5e-4 -- ${V}/check_buoyancy.py {out} --still-level 0.15)
 

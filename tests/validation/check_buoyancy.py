@@ -4,11 +4,13 @@
 usage: check_buoyancy.py OUTDIR --still-level H [--start 0.3] [--tolerance 0.01]
 The body is fixed; its submerged volume is computed from its particles' extent (each fills an
 l0 cell) below the still level H. Archimedes: F_z = rho g V_sub. The simulated vertical fluid
-force from bodies.csv is averaged over t >= from. Tolerance 3 %: the force integrates the
-Tolerance 1 % at l0 = h_sub / 10: the zero-pressure level of MPS sits at the centres of the
-top particles, l0/2 below the volume-based still level, which costs 3.5 % at l0 = 0.01 m and
-0.13 % at l0 = 0.005 m for this body (measured; the CI test runs at 0.005 m). The horizontal
-force must vanish to 1 % of F_z (the set-up is symmetric).
+force from bodies.csv is averaged over t >= start. Tolerance 1 % at l0 = h_sub / 10: the
+zero-pressure level of MPS sits at the centres of the top particles, l0/2 below the
+volume-based still level, which costs 3.5 % at l0 = 0.01 m (measured). The horizontal force
+must vanish to 1 % of F_z (the set-up is symmetric).
+Known weakness (docs/validation_3d.md, "The buoyancy test measures a transient"): the scene's
+plain-MPS still water heats up and the force drifts upwards, so the CI test's mean over
+0.3-0.8 s (-0.20 %) is one sample of a noisy, drifting signal.
 """
 import argparse
 import os
