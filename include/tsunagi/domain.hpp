@@ -35,6 +35,9 @@ class Domain {
   /// Forward fields to ghosts along the current pattern. Collective.
   void forward(Particles& p, FieldMask mask) { halo_.forward(comm_, p, mask); }
 
+  /// Whether rebuilds make a neighbour list (default yes). Rigid bodies alone (no fluid) read
+  /// none: their rebuilds, every step when a body outruns the skin, then only migrate.
+  void setNeighbourListNeeded(bool needed) { neighboursNeeded_ = needed; }
   const NeighbourList& neighbours() const { return neighbours_; }
   const Decomposition& decomposition() const { return dec_; }
   Decomposition& decomposition() { return dec_; }
@@ -51,6 +54,7 @@ class Domain {
   int rank_ = 0, size_ = 1, dim_ = 3;
   double re_, skin_, imbalanceLimit_;
   double repartitionBar_ = 0;  // raised while the partition cannot reach the limit
+  bool neighboursNeeded_ = true;
   Decomposition dec_;
   Halo halo_;
   NeighbourList neighbours_;

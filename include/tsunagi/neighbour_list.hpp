@@ -13,6 +13,11 @@ class NeighbourList {
  public:
   /// Pairs (i owned, j any, j != i) with |r_j - r_i| < cutoff at the time of the build.
   void build(const Particles& p, double cutoff, int dimension);
+  /// No pairs: `owned` empty rows (a scene without fluid reads no neighbours).
+  void clear(std::size_t owned) {
+    start_.assign(owned + 1, 0);
+    index_.clear();
+  }
 
   std::span<const std::uint32_t> of(std::size_t i) const {
     return {index_.data() + start_[i], index_.data() + start_[i + 1]};

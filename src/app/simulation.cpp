@@ -94,6 +94,7 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
   }
   domain_ = std::make_unique<Domain>(comm_, simulationDomain(scene_), scene_.domain.periodic, scene_.dimension,
                                      c_.re, scene_.mps.skin * scene_.spacing, scene_.mps.repartitionImbalance);
+  domain_->setNeighbourListNeeded(hasFluid_);
   domain_->distribute(p_);
 
   long long counts[4] = {0, 0, 0, 0};
@@ -432,23 +433,29 @@ void Simulation::checkHealth() {
   int code = 0;
   std::string message;
   const double limit = velocityLimit_;
-  for (std::size_t i = 0; i < p_.numOwned && code == 0; ++i) {
+  // The scan stays cheap (it runs every step over every particle): the message, with its
+  // stream, is made only for the first particle that failed.
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
     const Vec3& x = p_.position[i];
     const Vec3& v = p_.velocity[i];
-    std::ostringstream m;
     if (!std::isfinite(x.x + x.y + x.z) || !std::isfinite(v.x + v.y + v.z) || !std::isfinite(p_.pressure[i])) {
       code = static_cast<int>(Breakdown::NonFinite);
-      m << "a non-finite value (NaN or Inf) in particle " << p_.id[i] << " (" << kindName(static_cast<int>(p_.kind[i]))
-        << ") on rank " << rank_;
     } else if (norm(v) > limit) {
       code = static_cast<int>(Breakdown::VelocityBlowup);
-      m << "particle " << p_.id[i] << " (" << kindName(static_cast<int>(p_.kind[i])) << ") on rank " << rank_
-        << " reached " << norm(v) << " m/s (limit " << limit << " m/s)";
     } else {
       continue;
     }
+    std::ostringstream m;
+    if (code == static_cast<int>(Breakdown::NonFinite)) {
+      m << "a non-finite value (NaN or Inf) in particle " << p_.id[i] << " (" << kindName(static_cast<int>(p_.kind[i]))
+        << ") on rank " << rank_;
+    } else {
+      m << "particle " << p_.id[i] << " (" << kindName(static_cast<int>(p_.kind[i])) << ") on rank " << rank_
+        << " reached " << norm(v) << " m/s (limit " << limit << " m/s)";
+    }
     m << " at (" << x.x << ", " << x.y << ", " << x.z << ") m, step " << step_ << ", t = " << t_ << " s";
     message = m.str();
+    break;
   }
   int worst = code;
   TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_INT, MPI_MAX, comm_));

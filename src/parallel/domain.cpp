@@ -76,7 +76,10 @@ void Domain::rebuild(Particles& p) {
   TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &ghosts, 1, MPI_LONG_LONG, MPI_SUM, comm_));
   stats_.ghostFraction = total > 0 ? static_cast<double>(ghosts) / total : 0.0;
 
-  neighbours_.build(p, re_ + skin_, dim_);
+  if (neighboursNeeded_)
+    neighbours_.build(p, re_ + skin_, dim_);
+  else
+    neighbours_.clear(p.numOwned);
   reference_.assign(p.position.begin(), p.position.begin() + static_cast<long>(p.numOwned));
   ++stats_.rebuilds;
 }
