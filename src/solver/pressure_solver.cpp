@@ -37,11 +37,6 @@ void setDefaultPpeOptions() {
   setIfAbsent("-ppe_pc_hypre_boomeramg_P_max", "4");
   setIfAbsent("-ppe_pc_hypre_boomeramg_strong_threshold", "0.5");
   setIfAbsent("-ppe_pc_hypre_boomeramg_agg_nl", "1");
-  // One forward hybrid Gauss-Seidel sweep down and one backward sweep up (hypre's own pairing;
-  // the V-cycle stays symmetric, as CG needs) instead of PETSc's symmetric sweep on both legs:
-  // a V-cycle a third cheaper for about one more CG iteration (docs/performance.md).
-  setIfAbsent("-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi");
-  setIfAbsent("-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi");
 }
 
 std::string PpeResult::reasonText() const { return KSPConvergedReasons[reason]; }
