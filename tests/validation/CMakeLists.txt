@@ -86,8 +86,8 @@ tsunagi_validation(paraview_default_scene 2 --scene ${IN}/default.yaml --out ${O
 # extrapolated surface pressure, collisions from 0.9 l0): the scene's plain MPS water heats up
 # and its force drifts by 10 % in a second, which the steadiness check (0.1 s means within 3 %)
 # now fails. Mean over 0.3-1.3 s within 1 %: measured -0.28 % on 2 ranks, 0.1 s means within
-# 0.8 %. Known weakness (docs/validation_3d.md, "The still-water force depends on the time
-# step"): the same body reads +4.6 % at dt 2e-3 s and -2.1 % at 5e-4 s.
+# 0.8 %. Known weakness (docs/validation_3d.md, "The repaired test, and the still-water force's
+# dependence on the time step"): the same body reads +4.6 % at dt 2e-3 s and -2.1 % at 5e-4 s.
 tsunagi_validation(buoyancy_fixed_body_2d 2 --scene ${IN}/buoyancy_2d.yaml --out ${OUT}/buoyancy
   --set spacing=0.005 --set time.end=1.3 --set mps.gradient_correction=true --set mps.shifting=2
   --set mps.surface_pressure=extrapolated --set mps.collision_distance=0.9

@@ -7,11 +7,13 @@ l0 cell) below the still level H. Archimedes: F_z = rho g V_sub. The simulated v
 force from bodies.csv is averaged over t >= start. Tolerance 1 % at l0 = h_sub / 10: the
 zero-pressure level of MPS sits at the centres of the top particles, l0/2 below the
 volume-based still level, which costs 3.5 % at l0 = 0.01 m (measured). The horizontal force
-must vanish to 1 % of F_z (the set-up is symmetric).
+must vanish to 1 % of F_z (the set-up is symmetric). Under the flume's fluid options (the CI
+test) the mean depends on the time step more than on l0 (docs/validation_3d.md, "The repaired
+test"): -0.15 to -0.28 % at the scene's dt = 1e-3 s, +4.6 % at 2e-3 s, -2.1 % at 5e-4 s.
 Still water must stay still: the force's 0.1 s means over t >= start must each lie within
 `steady` (3 %) of the buoyancy's value from their overall mean. Plain MPS water heats up and
 its force drifts by 10-20 % over a second (docs/validation_3d.md, "The buoyancy test measures a
-transient"); with the flume's fluid options the 0.1 s means scatter by about 1.5 %.
+transient"); with the flume's fluid options the 0.1 s means depart from it by 1-2 %.
 """
 import argparse
 import os
