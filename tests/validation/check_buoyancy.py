@@ -48,9 +48,10 @@ fz, fx = float(np.mean(b["fz"][late])), float(np.mean(b["fx"][late]))
 err = (fz - theory) / theory
 print(f"body plan {plan:.4g}, submerged depth {submerged:.4f} m: rho g V_sub = {theory:.3f} N; "
       f"simulated F_z = {fz:.3f} N ({100 * err:+.2f} %), F_x = {fx:.3f} N")
-t = b["time"][late]
+t, f = b["time"][late], b["fz"][late]
 edges = np.arange(args.start, t[-1] + 1e-9, 0.1) if t.size else np.array([])
-means = [float(np.mean(b["fz"][late][(t >= a) & (t < a + 0.1)])) for a in edges[:-1] if np.any((t >= a) & (t < a + 0.1))]
+windows = [(t >= a) & (t < a + 0.1) for a in edges[:-1]]
+means = [float(np.mean(f[w])) for w in windows if w.any()]
 drift = max((abs(m - fz) for m in means), default=float("nan"))
 print(f"0.1 s means of F_z from t = {args.start} s: " + " ".join(f"{m:.1f}" for m in means) +
       f" N; largest departure from the mean {drift:.2f} N ({100 * drift / theory:.2f} % of the buoyancy)")
