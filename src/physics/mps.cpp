@@ -90,26 +90,68 @@ double velocityDivergence(const Particles& p, const NeighbourList& nl, const Mps
   return div * c.dim / c.n0;
 }
 
-Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {
+namespace {
+
+// The pressure gradient's sums over the neighbours in one pass: the smallest pressure Phat,
+// sum r_ij P_j w / r^2 and sum r_ij w / r^2 (the gradient sum r_ij (P_j - Phat) w / r^2 is the
+// first minus Phat times the second) and, for the corrected gradient, the moment matrix
+// sum w / r^2 r_ij r_ij^T. Three passes over the same neighbours (the minimum, the gradient,
+// the matrix) read every neighbour's position three times; this reads it once.
+struct GradientSums {
+  Vec3 pressure, unit;
+  double pmin = 0;
+  Eigen::Matrix3d moment;
+};
+
+template <bool kMoment>
+GradientSums gradientSums(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {
   // Every neighbour counts here, dummies too (with the pressure extrapolated from the
   // wall): without them a particle next to a wall sees one layer of pressure on the wall
   // side and two on the fluid side, and is pushed into the wall.
   const double re2 = c.re * c.re;
-  // On the free surface the stencil is one-sided and the Phat term, (P_i - Phat) sum r w / r^2,
-  // would push the particle out of the water whenever a neighbour's pressure is lower: the
-  // surface particle uses its own pressure (with P = 0 there, as by default, nothing changes).
+  GradientSums s;
+  s.pmin = p.pressure[i];
+  if constexpr (kMoment) s.moment.setZero();
   double pmin = p.pressure[i];
-  if (!p.surface[i])
-    for (const std::uint32_t j : nl.of(i))
-      if (norm2(p.position[j] - p.position[i]) < re2) pmin = std::min(pmin, p.pressure[j]);
-  Vec3 grad;
   for (const std::uint32_t j : nl.of(i)) {
     const Vec3 rij = p.position[j] - p.position[i];
     const double r2 = norm2(rij);
-    if (r2 >= re2) continue;
-    grad += rij * ((p.pressure[j] - pmin) * weight(std::sqrt(r2), c.re) / r2);
+    if (r2 >= re2 || r2 <= 0) continue;
+    const double wr2 = weight(std::sqrt(r2), c.re) / r2;
+    const Vec3 a = rij * wr2;
+    s.pressure += a * p.pressure[j];
+    s.unit += a;
+    pmin = std::min(pmin, p.pressure[j]);
+    if constexpr (kMoment) {
+      const Eigen::Vector3d r(rij.x, rij.y, rij.z);
+      s.moment.noalias() += wr2 * (r * r.transpose());
+    }
   }
-  return grad * (c.dim / c.n0);
+  // On the free surface the stencil is one-sided and the Phat term, (P_i - Phat) sum r w / r^2,
+  // would push the particle out of the water whenever a neighbour's pressure is lower: the
+  // surface particle uses its own pressure (with P = 0 there, as by default, nothing changes).
+  if (!p.surface[i]) s.pmin = pmin;
+  return s;
+}
+
+Vec3 gradientOf(const GradientSums& s) { return s.pressure - s.unit * s.pmin; }
+
+// Below this fraction of the lattice determinant the stencil is too one-sided to invert.
+constexpr double kGradientCorrectionMinDet = 0.2;
+
+// C_i = (sum w / r^2 r r^T)^-1, or the lattice's d/n0 where the stencil is too one-sided.
+Eigen::Matrix3d invertMoment(Eigen::Matrix3d m, const MpsConstants& c) {
+  const double lattice = c.n0 / c.dim;  // m on the lattice is lattice * I
+  if (c.dim == 2) m(1, 1) = lattice;
+  if (!(m.determinant() > kGradientCorrectionMinDet * lattice * lattice * lattice))
+    return Eigen::Matrix3d::Identity() / lattice;
+  return m.inverse();
+}
+
+}  // namespace
+
+Vec3 pressureGradient(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {
+  return gradientOf(gradientSums<false>(p, nl, c, i)) * (c.dim / c.n0);
 }
 
 void extrapolateDummyPressure(Particles& p, const NeighbourList& nl, const MpsConstants& c, const Vec3& rhoG) {
@@ -194,25 +236,9 @@ void ppeRow(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
   row.rhs = ghosts ? ghostSum - source : -source;  // the mean: bitwise the row without ghosts
 }
 
-// Below this fraction of the lattice determinant the stencil is too one-sided to invert.
-constexpr double kGradientCorrectionMinDet = 0.2;
-
 Eigen::Matrix3d gradientCorrection(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
                                    std::size_t i) {
-  const double re2 = c.re * c.re;
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-  for (const std::uint32_t j : nl.of(i)) {
-    const Vec3 rij = p.position[j] - p.position[i];
-    const double r2 = norm2(rij);
-    if (r2 >= re2 || r2 <= 0) continue;
-    const Eigen::Vector3d r(rij.x, rij.y, rij.z);
-    m += (weight(std::sqrt(r2), c.re) / r2) * r * r.transpose();
-  }
-  const double lattice = c.n0 / c.dim;  // m on the lattice is lattice * I
-  if (c.dim == 2) m(1, 1) = lattice;
-  if (!(m.determinant() > kGradientCorrectionMinDet * lattice * lattice * lattice))
-    return Eigen::Matrix3d::Identity() / lattice;
-  return m.inverse();
+  return invertMoment(gradientSums<true>(p, nl, c, i).moment, c);
 }
 
 void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, double density, double dt,
@@ -222,11 +248,14 @@ void correctFluid(Particles& p, const NeighbourList& nl, const MpsConstants& c, 
   du.assign(p.numOwned, Vec3{});
   for (std::size_t i = 0; i < p.numOwned; ++i) {
     if (p.kind[i] != Kind::Fluid) continue;
-    Vec3 grad = pressureGradient(p, nl, c, i);
-    if (corrected) {  // undo d/n0, apply C_i
-      const Eigen::Vector3d g =
-          gradientCorrection(p, nl, c, i) * (Eigen::Vector3d(grad.x, grad.y, grad.z) * (c.n0 / c.dim));
+    Vec3 grad;
+    if (corrected) {  // C_i sum r_ij (P_j - Phat) w / r^2, in place of d/n0
+      const GradientSums s = gradientSums<true>(p, nl, c, i);
+      const Vec3 raw = gradientOf(s);
+      const Eigen::Vector3d g = invertMoment(s.moment, c) * Eigen::Vector3d(raw.x, raw.y, raw.z);
       grad = Vec3{g.x(), g.y(), g.z()};
+    } else {
+      grad = pressureGradient(p, nl, c, i);
     }
     du[i] = grad * (-dt / density);
   }
