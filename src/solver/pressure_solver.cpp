@@ -39,6 +39,11 @@ void setDefaultPpeOptions() {
   setIfAbsent("-ppe_pc_hypre_boomeramg_P_max", "4");
   setIfAbsent("-ppe_pc_hypre_boomeramg_strong_threshold", "0.5");
   setIfAbsent("-ppe_pc_hypre_boomeramg_agg_nl", "1");
+  // One forward Gauss-Seidel sweep down and one backward sweep up (hypre's own pairing; the
+  // cycle stays symmetric, as CG needs) instead of a symmetric sweep on both legs: half the
+  // smoothing work per cycle at the same iteration count (docs/performance.md, "Smoother").
+  setIfAbsent("-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi");
+  setIfAbsent("-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi");
   // Keep the AMG hierarchy across solves while the rows are the same particles and the
   // iterations it adds stay below its set-up's cost, in CG iterations (0: build every solve).
   setIfAbsent("-ppe_amg_reuse", "0");  // opt-in: a kept hierarchy slowed the solitary wave (docs/performance.md)

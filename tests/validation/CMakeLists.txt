@@ -166,7 +166,7 @@ tsunagi_validation(closed_chamber 2 --scene ${IN}/closed_chamber_2d.yaml --out $
 # The same scene on 1 and 2 ranks: dam break front and kinetic energy before the wall impact
 # within 0.2 % (t = 0.2 s, before the impact at 0.25 s: after it the splash is chaotic and
 # round-off grows, 1.1 % apart at 0.27 s, 0.4 % at 0.3 s; measured at 0.2 s: front < 0.00001 %,
-# kinetic energy 0.0002 %; the paper's scheme keeps 1 %: 0.12 % and 0.053 %),
+# kinetic energy 0.0002 %; the paper's scheme keeps 1 %: 0.078 % and 0.76 %),
 # floating-body settled height, hydrostatic probe pressures (the default numerics: the extrapolated
 # free-surface pressure's surface rows are numbered across ranks, shifting has its own halo
 # exchange), and the dam break and the tank under mps.scheme: paper.

@@ -7,7 +7,7 @@ CASE dam_break:   the 2D dam break's surge front (mean x of the five leading par
                  kinetic energy at t = 0.2 s agree within 0.2 % (measured: front < 0.00001 %,
                  kinetic energy 0.0002 %; positions at most 1.1e-5 m apart, 0.0016 l0);
 CASE dam_break_paper: the same under mps.scheme: paper, the plain MPS, within 1 % (measured:
-                 front 0.12 %, kinetic energy 0.053 %: the paper's pressure noise amplifies
+                 front 0.078 %, kinetic energy 0.76 %: the paper's pressure noise amplifies
                  round-off from 1e-13 m at 0.06 s to 7e-5 m at 0.1 s);
 CASE floating:   the 2D floating body's settled height (mean over t >= 1.5 s) within 0.5 %;
 CASE hydrostatic: the 2D tank's time-averaged probe pressures (t >= 0.3 s) within 0.1 %, under
@@ -40,9 +40,10 @@ scenes = {"dam_break": ("dam_break_2d.yaml", ["time.end=0.2"]),
           "hydrostatic": ("hydrostatic_2d.yaml", ["time.dt_max=2e-3", "output.particles=false"]),
           "hydrostatic_paper": ("hydrostatic_2d.yaml", ["output.particles=false", "mps.scheme=paper"])}
 # floating and hydrostatic run at dt_max = 2e-3 s, twice their scenes' step, to halve CI time:
-# what is compared is the two rank counts (measured 0.0018 % and 0.0007 / 0.0010 %). The paper's hydrostatic keeps
-# 1e-3 s: its still water heats up, and at 2e-3 s the ranks differed by 0.053 % (0.009 % at
-# 1e-3 s) against the 0.1 % tolerance.
+# what is compared is the two rank counts (measured 0.040 % and 0.0001 %). The paper's hydrostatic keeps
+# 1e-3 s: its still water heats up, and at 2e-3 s the ranks differed by 0.053 % against the 0.1 %
+# tolerance (at 1e-3 s 0.089 % with the forward/backward Gauss-Seidel smoother of the PPE's AMG,
+# 0.009 % with the symmetric one: docs/performance.md, "Smoother").
 scene, sets = scenes[case]
 tolerance = 0.002 if case == "dam_break" else 0.01  # the dam break's front and kinetic energy
 outs = {}
