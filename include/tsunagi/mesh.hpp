@@ -3,8 +3,10 @@
 // (binary or ASCII) or OBJ, placed by scale, rotate, translate, and asked two questions by
 // the lattice generation: is a point inside, and how far is it from the surface. Both are
 // answered by CGAL (an AABB tree of the triangles and Side_of_triangle_mesh, which shoots
-// rays through the same tree); docs/architecture.md says why CGAL. CGAL stays inside
-// src/core/mesh.cpp: this header names no CGAL type. No MPI: every rank builds its own tree.
+// rays through the same tree); docs/architecture.md says why CGAL. A 2D scene (the x-z plane)
+// takes a mesh's cross-section by a plane y = const (MeshSection), asked the same questions in
+// the plane. CGAL stays inside src/geometry/mesh.cpp: this header names no CGAL type. No MPI:
+// every rank builds its own tree.
 #include <array>
 #include <memory>
 #include <stdexcept>
@@ -29,6 +31,8 @@ struct MeshError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+class MeshSection;
+
 class SurfaceMesh {
  public:
   /// Read `path` (.stl binary or ASCII, .obj; by extension) and place it. Duplicate vertices
@@ -39,7 +43,7 @@ class SurfaceMesh {
   static std::shared_ptr<const SurfaceMesh> fromTriangles(const std::vector<Vec3>& vertices,
                                                           const std::vector<std::array<std::size_t, 3>>& triangles,
                                                           const std::string& name = "<triangles>");
-  struct Impl;  // CGAL's mesh and tree (src/core/mesh.cpp)
+  struct Impl;  // CGAL's mesh and tree (src/geometry/mesh.cpp)
   explicit SurfaceMesh(std::unique_ptr<Impl> impl, std::string name);
   ~SurfaceMesh();
   SurfaceMesh(const SurfaceMesh&) = delete;
@@ -70,9 +74,56 @@ class SurfaceMesh {
   /// of a nearest-triangle search (in a sphere's centre every triangle is equally near).
   double distanceWithin(const Vec3& p, double limit) const;
 
+  /// The cross-section of the closed mesh `mesh` by the plane y = `y`: what a 2D scene takes
+  /// of it. Empty (MeshSection::empty()) when the plane misses the mesh or only grazes it (no
+  /// enclosed area). A vertex in the plane counts as above it (the cut just below y).
+  static std::shared_ptr<const MeshSection> section(const std::shared_ptr<const SurfaceMesh>& mesh, double y);
+
  private:
   std::unique_ptr<Impl> impl_;
   std::string name_;
+  Vec3 lo_, hi_;
+};
+
+/// A closed mesh cut by the plane y = const: closed polygons in the x-z plane, the segments
+/// where the triangles cross the plane (in an AABB tree), asked in the plane what a mesh is
+/// asked in space. Points are given as Vec3 with their y ignored: a 2D lattice point (x, 0, z)
+/// stands for (x, y(), z). Inside is the 3D mesh's inside at that point (the same
+/// exact-predicate test as in 3D, so a cut needs no polygon test of its own); distances are to
+/// the segments, in the plane: the wall layers of a 2D cut follow the cross-section, not the 3D
+/// surface, which lies nearer where it is oblique to the plane.
+class MeshSection {
+ public:
+  struct Impl;  // the segments and their AABB tree (src/geometry/mesh.cpp)
+  MeshSection(std::unique_ptr<Impl> impl, std::shared_ptr<const SurfaceMesh> mesh, double y);
+  ~MeshSection();
+  MeshSection(const MeshSection&) = delete;
+  MeshSection& operator=(const MeshSection&) = delete;
+
+  /// The plane's y, m (scene coordinates).
+  double y() const { return y_; }
+  bool empty() const;
+  /// Segments of the cut (one per triangle that crosses the plane).
+  std::size_t segments() const;
+  /// Bounds of the cut in x and z, m (y: 0, as a 2D scene's points).
+  Vec3 lo() const { return lo_; }
+  Vec3 hi() const { return hi_; }
+  /// Area enclosed by the loops, m^2 (holes subtracted), and its centroid (x, 0, z), m.
+  double area() const;
+  Vec3 centroid() const;
+  /// Inside the closed mesh at (p.x, y(), p.z), or on its surface.
+  bool inside(const Vec3& p) const;
+  /// In-plane distance from (p.x, p.z) to the nearest segment where it is at most `limit`;
+  /// +infinity where no segment comes within the square of half-edge `limit` about p.
+  double distanceWithin(const Vec3& p, double limit) const;
+  /// Whether a segment meets the closed square of half-edge `halfEdge` about (p.x, p.z): the
+  /// in-plane Chebyshev distance to the cut is at most halfEdge.
+  bool touchesSquare(const Vec3& p, double halfEdge) const;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<const SurfaceMesh> mesh_;
+  double y_;
   Vec3 lo_, hi_;
 };
 

@@ -13,6 +13,7 @@
 namespace tsunagi {
 
 class SurfaceMesh;  // tsunagi/mesh.hpp
+class MeshSection;  // tsunagi/mesh.hpp
 class HeightField;  // tsunagi/terrain.hpp
 
 struct Box {
@@ -117,7 +118,9 @@ struct GeometrySpec {
                        // shape: mesh: the mesh's bounds; shape: terrain: its footprint
                        // from the solid's bottom to the highest node
   int waveMaker = -1;  // solid box moved by this wave maker
-  std::shared_ptr<const SurfaceMesh> mesh;  // shape: mesh (fluid, solid): the closed surface
+  std::shared_ptr<const SurfaceMesh> mesh;  // shape: mesh (fluid, solid, tank): the closed surface
+  std::shared_ptr<const MeshSection> section;  // shape: mesh in 2D: its cut by y = cut_y, which
+                                               // the lattice asks in place of the mesh
   std::shared_ptr<const HeightField> terrain;  // shape: terrain (solid): the floor z = h(x, y)
   bool terrainBase = false;  // terrain: box.lo.z is a given base (a face with its own layers)
 };
@@ -144,6 +147,8 @@ struct BodySpec {
   double length = 0;  // cylinder, along `axis`
   int axis = 1;       // cylinder axis 0=x,1=y,2=z
   std::shared_ptr<const SurfaceMesh> mesh;  // shape: mesh: the closed surface (center: its centroid)
+  std::shared_ptr<const MeshSection> section;  // shape: mesh in 2D: its cut by y = cut_y
+                                               // (center: the cut's area centroid)
   double density = 0; // kg/m^3
   BodyMotion motion = BodyMotion::Free;
   bool gravity = true;            // gravity acts on a free/prescribed body

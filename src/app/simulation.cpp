@@ -252,10 +252,12 @@ void Simulation::setUpBodies() {
         half = {spec.radius, spec.radius, spec.radius};
         half[spec.axis] = 0.5 * spec.length;
         break;
-      case BodyShape::Mesh:
-        half = 0.5 * (spec.mesh->hi() - spec.mesh->lo());
-        mid = 0.5 * (spec.mesh->hi() + spec.mesh->lo());
+      case BodyShape::Mesh: {
+        const Box bb = bodyBounds(spec);  // in 2D the cut's bounds, not the whole mesh's
+        half = 0.5 * (bb.hi - bb.lo);
+        mid = 0.5 * (bb.hi + bb.lo);
         break;
+      }
     }
     const Eigen::Vector3d lo = toEigen(mid - half) - bodies_[b].x, hi = toEigen(mid + half) - bodies_[b].x;
     auto corner = [&](bool x, bool y, bool z) {

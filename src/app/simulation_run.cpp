@@ -99,16 +99,29 @@ void Simulation::printCheck() {
     std::cout << "  body '" << spec.name << "': mass " << bodies_[b].mass << " kg, centre of mass ("
               << bodies_[b].x.x() << ", " << bodies_[b].x.y() << ", " << bodies_[b].x.z() << ") m\n";
     if (!spec.mesh) continue;
-    // The particles' volume (mass / density) against the mesh's own volume integral.
-    const double particles = bodies_[b].mass / spec.density, mesh = spec.mesh->volume();
+    // The particles' volume (mass / density) against the mesh's own volume integral; in 2D
+    // their area (mass per metre of depth / density) against the area of the mesh's cut.
+    const double particles = bodies_[b].mass / spec.density;
+    const double mesh = spec.section ? spec.section->area() : spec.mesh->volume();
     const double off = mesh > 0 ? particles / mesh - 1 : 0;
-    const Vec3 c = spec.mesh->centroid();
-    std::cout << "    mesh " << spec.mesh->name() << ": " << spec.mesh->triangles() << " triangles, volume " << mesh
-              << " m^3 (particles " << particles << " m^3, " << std::showpos << 100 * off << std::noshowpos
-              << " %), centroid (" << c.x << ", " << c.y << ", " << c.z << ") m\n";
+    const char* measure = spec.section ? "area" : "volume";
+    const char* unit = spec.section ? " m^2" : " m^3";
+    if (spec.section) {
+      const Vec3 c = spec.section->centroid();
+      std::cout << "    mesh " << spec.mesh->name() << " cut at y = " << spec.section->y() << " m: "
+                << spec.section->segments() << " segments, area " << mesh << unit;
+      std::cout << " (particles " << particles << unit << ", " << std::showpos << 100 * off << std::noshowpos
+                << " %), centroid (" << c.x << ", " << c.z << ") m\n";
+    } else {
+      const Vec3 c = spec.mesh->centroid();
+      std::cout << "    mesh " << spec.mesh->name() << ": " << spec.mesh->triangles() << " triangles, volume " << mesh
+                << unit << " (particles " << particles << unit << ", " << std::showpos << 100 * off << std::noshowpos
+                << " %), centroid (" << c.x << ", " << c.y << ", " << c.z << ") m\n";
+    }
     if (std::fabs(off) > 0.02)
-      std::cout << "warning: body '" << spec.name << "': its particles' volume differs from its mesh's by "
-                << 100 * off << " % (more than 2 %): the body is only a few spacings across; its mass and "
+      std::cout << "warning: body '" << spec.name << "': its particles' " << measure << " differs from its mesh"
+                << (spec.section ? " cut" : "") << "'s by " << 100 * off
+                << " % (more than 2 %): the body is only a few spacings across; its mass and "
                    "buoyancy follow the particles (refine 'spacing' to bring them closer)\n";
   }
   const double bytes = static_cast<double>(initialTotal_) * memoryPerParticle(scene_, c_, hasFluid_);

@@ -43,13 +43,25 @@ int solidLayer(const SceneSpec& s, const Box& b, const Vec3& p) {
   return std::max(1, static_cast<int>(std::ceil(depth / s.spacing - 1e-9)));
 }
 
+/// A mesh item's questions, asked of its 2D cut in a 2D scene (in the plane: the distance to
+/// the cross-section, not to the 3D surface) and of the mesh itself in 3D.
+bool meshInside(const SurfaceMesh& m, const MeshSection* cut, const Vec3& p) {
+  return cut ? cut->inside(p) : m.inside(p);
+}
+double meshDistanceWithin(const SurfaceMesh& m, const MeshSection* cut, const Vec3& p, double limit) {
+  return cut ? cut->distanceWithin(p, limit) : m.distanceWithin(p, limit);
+}
+bool meshTouches(const SurfaceMesh& m, const MeshSection* cut, const Vec3& p, double halfEdge) {
+  return cut ? cut->touchesSquare(p, halfEdge) : m.touchesCube(p, halfEdge);
+}
+
 /// Layer of a point inside a solid mesh, counted from the surface as for a box (the distance
 /// to the nearest face of a box is its distance to the surface): 0 when outside. Periodic
 /// axes are not special for a mesh.
 int meshSolidLayer(const SceneSpec& s, const GeometrySpec& g, const Vec3& p) {
-  if (!g.box.contains(p) || !g.mesh->inside(p)) return 0;
+  if (!g.box.contains(p) || !meshInside(*g.mesh, g.section.get(), p)) return 0;
   const int layers = wallLayers(s);  // deeper than this: only "deep" matters, not how deep
-  const double d = g.mesh->distanceWithin(p, (layers + 0.5) * s.spacing);
+  const double d = meshDistanceWithin(*g.mesh, g.section.get(), p, (layers + 0.5) * s.spacing);
   if (!std::isfinite(d)) return layers + 1;
   return std::max(1, static_cast<int>(std::ceil(d / s.spacing - 1e-9)));
 }
@@ -64,9 +76,9 @@ int meshTankLayer(const SceneSpec& s, const GeometrySpec& g, const Vec3& p) {
   const double wall = (layers + 1e-9) * s.spacing;
   for (int k = 0; k < 3; ++k)
     if (p[k] < g.box.lo[k] - wall || p[k] > g.box.hi[k] + wall) return layers + 1;
-  if (g.mesh->inside(p)) return 0;
+  if (meshInside(*g.mesh, g.section.get(), p)) return 0;
   for (int L = 1; L <= layers; ++L)
-    if (g.mesh->touchesCube(p, (L + 1e-9) * s.spacing)) return L;
+    if (meshTouches(*g.mesh, g.section.get(), p, (L + 1e-9) * s.spacing)) return L;
   return layers + 1;
 }
 
@@ -102,7 +114,7 @@ bool insideBody(const SceneSpec& s, const BodySpec& b, const Vec3& p) {
   const Vec3 r = p - b.center;
   switch (b.shape) {
     case BodyShape::Mesh:
-      return bodyBounds(b).contains(p) && b.mesh->inside(p);
+      return bodyBounds(b).contains(p) && meshInside(*b.mesh, b.section.get(), p);
     case BodyShape::Box:
       for (int k = 0; k < 3; ++k)
         if (active(s, k) && !(r[k] >= -0.5 * b.size[k] - 1e-12 && r[k] < 0.5 * b.size[k] - 1e-12)) return false;
@@ -157,7 +169,8 @@ PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
     if (insideBody(s, s.bodies[b], p)) return {true, Kind::Rigid, static_cast<std::int32_t>(b)};
   for (const auto& g : s.geometry) {
     if (g.type != GeometryType::FluidBox) continue;
-    if (g.mesh ? !(g.box.contains(p) && g.mesh->inside(p)) : !insideHalfOpen(s, g.box, p)) continue;
+    if (g.mesh ? !(g.box.contains(p) && meshInside(*g.mesh, g.section.get(), p)) : !insideHalfOpen(s, g.box, p))
+      continue;
     // Fluid only inside a tank's wet region when the point lies within a tank's walls.
     bool blocked = false;
     for (const auto& t : s.geometry)
@@ -321,7 +334,7 @@ Box simulationDomain(const SceneSpec& s) {
 }
 
 Box bodyBounds(const BodySpec& b) {
-  if (b.shape == BodyShape::Mesh) return Box{b.mesh->lo(), b.mesh->hi()};
+  if (b.shape == BodyShape::Mesh) return b.section ? Box{b.section->lo(), b.section->hi()} : Box{b.mesh->lo(), b.mesh->hi()};
   Vec3 half = b.shape == BodyShape::Box ? 0.5 * b.size : Vec3{b.radius, b.radius, b.radius};
   if (b.shape == BodyShape::Cylinder) half[b.axis] = std::max(b.radius, 0.5 * b.length);
   return Box{b.center - half, b.center + half};

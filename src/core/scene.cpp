@@ -72,16 +72,23 @@ std::string sceneRelative(const Config& c, const std::string& file) {
   return dir == std::string::npos ? file : sceneFile.substr(0, dir + 1) + file;
 }
 
-/// `shape: mesh`: file, scale, rotate, translate (docs/scene.md). `what` names the item in
-/// messages ("a fluid mesh"). The mesh must be closed: its inside is what it fills.
-std::shared_ptr<const SurfaceMesh> parseMesh(const Config& c, int dim, const char* what) {
-  if (dim != 3)
-    c.fail("shape", "shape: mesh needs dimension: 3 (a 2D scene cannot cut a mesh yet; see docs/scene.md)");
+/// `shape: mesh`: file, scale, rotate, translate, and in a 2D scene cut_y (docs/scene.md).
+/// `what` names the item in messages ("a fluid mesh"). The mesh must be closed: its inside is
+/// what it fills. A 2D scene (the x-z plane) takes its cross-section by the plane y = cut_y.
+struct MeshItem {
+  std::shared_ptr<const SurfaceMesh> mesh;
+  std::shared_ptr<const MeshSection> section;  // 2D only
+};
+MeshItem parseMesh(const Config& c, int dim, const char* what) {
   const std::string path = sceneRelative(c, c.require<std::string>("file"));
   MeshPlacement place;
   place.scale = positive(c, "scale", c.get<double>("scale", 1.0));
   place.rotateDegrees = getPoint(c, "rotate", 3, Vec3{});
-  place.translate = getPoint(c, "translate", 3, Vec3{});
+  // The mesh is placed in space before a 2D scene cuts it: [x, z] moves it in the plane as a
+  // 2D point does, and three numbers move it across the plane too (their y is used, not
+  // ignored as a 2D point's is: it decides what the plane cuts).
+  const bool planar = dim == 2 && c.has("translate") && c.list("translate").size() == 2;
+  place.translate = planar ? requirePoint(c, "translate", 2) : getPoint(c, "translate", 3, Vec3{});
   std::shared_ptr<const SurfaceMesh> mesh;
   try {
     mesh = SurfaceMesh::load(path, place);
@@ -95,7 +102,27 @@ std::shared_ptr<const SurfaceMesh> parseMesh(const Config& c, int dim, const cha
       << "; " << what << " must be a watertight surface, its inside is what it fills";
     c.fail("file", m.str());
   }
-  return mesh;
+  if (dim == 3) return {mesh, nullptr};
+  // The mid-plane by default: a mesh extruded along y (a 2D shape drawn in a 3D tool) is cut
+  // where it is whole, away from its end caps.
+  const bool given = c.has("cut_y");
+  const double y = given ? c.require<double>("cut_y") : 0.5 * (mesh->lo().y + mesh->hi().y);
+  auto cut = SurfaceMesh::section(mesh, y);
+  if (cut->empty()) {
+    std::ostringstream m;
+    const double lo = mesh->lo().y, hi = mesh->hi().y;
+    m << (given ? "the plane y = " : "the mesh's mid-plane y = ") << y << " m" << (given ? "" : " (cut_y's default)");
+    if (y < lo || y > hi)
+      m << " lies outside the mesh's y range [" << lo << ", " << hi << "] m (mesh '" << path
+        << "', after its scale, rotate and translate): a 2D scene takes a mesh's cross-section by the plane "
+           "y = cut_y; give cut_y within that range";
+    else
+      m << " cuts no area of the mesh '" << path << "' (its y range [" << lo << ", " << hi << "] m; the plane "
+        << (given ? "only grazes it or passes through a gap in it" : "passes through a gap in it")
+        << "): give cut_y where the mesh has a cross-section";
+    c.fail("cut_y", m.str());
+  }
+  return {mesh, cut};
 }
 
 Box meshBox(const SurfaceMesh& m) { return Box{m.lo(), m.hi()}; }
@@ -429,10 +456,12 @@ SceneSpec parseScene(const Config& c) {
     else g.fail("type", "must be one of fluid, tank, solid; got '" + type + "'");
     const auto shape = g.get<std::string>("shape", "box");
     if (shape == "mesh") {
-      gs.mesh = parseMesh(g, dim, gs.type == GeometryType::FluidBox ? "a fluid mesh"
-                                  : gs.type == GeometryType::Tank   ? "a tank mesh (its wet region)"
-                                                                    : "a solid mesh");
-      gs.box = meshBox(*gs.mesh);
+      const MeshItem item = parseMesh(g, dim, gs.type == GeometryType::FluidBox ? "a fluid mesh"
+                                              : gs.type == GeometryType::Tank   ? "a tank mesh (its wet region)"
+                                                                                : "a solid mesh");
+      gs.mesh = item.mesh;
+      gs.section = item.section;
+      gs.box = gs.section ? Box{gs.section->lo(), gs.section->hi()} : meshBox(*gs.mesh);
     } else if (shape == "terrain") {
       if (gs.type != GeometryType::SolidBox)
         g.fail("shape", "shape: terrain is a floor: give it type: solid (and the water over it as a fluid box, "
@@ -489,8 +518,10 @@ SceneSpec parseScene(const Config& c) {
       if (other.name == bs.name) b.fail("name", "two bodies are named '" + bs.name + "'");
     bs.shape = parseShape(b);
     if (bs.shape == BodyShape::Mesh) {
-      bs.mesh = parseMesh(b, dim, "a body mesh");
-      bs.center = bs.mesh->centroid();
+      const MeshItem item = parseMesh(b, dim, "a body mesh");
+      bs.mesh = item.mesh;
+      bs.section = item.section;
+      bs.center = bs.section ? bs.section->centroid() : bs.mesh->centroid();
     } else {
       bs.center = requirePoint(b, "center", dim);
     }

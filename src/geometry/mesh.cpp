@@ -1,8 +1,10 @@
 // Triangle meshes through CGAL 5.5 (header-only, Debian's libcgal-dev): reading, repair,
-// the AABB tree, point-in-mesh and distance. See include/tsunagi/mesh.hpp.
+// the AABB tree, point-in-mesh and distance, and the cross-section by a plane y = const for
+// 2D scenes. See include/tsunagi/mesh.hpp.
 #include "tsunagi/mesh.hpp"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -31,6 +33,9 @@ using Point = K::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 using Side = CGAL::Side_of_triangle_mesh<Mesh, K>;
 using Tree = Side::AABB_tree;
+using Segment = K::Segment_3;
+using Segments = std::vector<Segment>;
+using SegmentTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_segment_primitive<K, Segments::const_iterator>>>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 Vec3 rotate(const Vec3& p, const Vec3& degrees) {
@@ -166,6 +171,108 @@ bool SurfaceMesh::touchesCube(const Vec3& p, double h) const {
 double SurfaceMesh::distanceWithin(const Vec3& p, double limit) const {
   if (!touchesCube(p, limit)) return std::numeric_limits<double>::infinity();
   return distance(p);
+}
+
+// ---- the cross-section by a plane y = const ----
+
+struct MeshSection::Impl {
+  Segments segments;  // in the plane; the tree holds iterators into it: filled before the tree
+  std::unique_ptr<SegmentTree> tree;
+  double area = 0;
+  Vec3 centroid;
+};
+
+MeshSection::MeshSection(std::unique_ptr<Impl> impl, std::shared_ptr<const SurfaceMesh> mesh, double y)
+    : impl_(std::move(impl)), mesh_(std::move(mesh)), y_(y) {
+  lo_ = {1e300, 0, 1e300};
+  hi_ = {-1e300, 0, -1e300};
+  for (const Segment& g : impl_->segments)
+    for (const Point& q : {g.source(), g.target()})
+      for (int k : {0, 2}) {
+        lo_[k] = std::min(lo_[k], q[k]);
+        hi_[k] = std::max(hi_[k], q[k]);
+      }
+}
+MeshSection::~MeshSection() = default;
+
+std::shared_ptr<const MeshSection> SurfaceMesh::section(const std::shared_ptr<const SurfaceMesh>& mesh, double y) {
+  auto impl = std::make_unique<MeshSection::Impl>();
+  const Mesh& m = mesh->impl_->mesh;
+  // Each triangle that crosses the plane gives one segment, between the crossings of its two
+  // edges whose ends lie on opposite sides. A vertex exactly in the plane counts as above it
+  // (a symbolic perturbation: the cut is the limit of cuts just below y), so every triangle
+  // crosses by exactly two edges or not at all, also an icosphere cut through its equator's
+  // vertices or a box through a face. A crossing is computed from the edge's lower end to its
+  // upper one, so the two triangles of an edge get the same point, bit for bit, and the
+  // segments close into loops. (CGAL's Polygon_mesh_slicer does the same and joins the loops;
+  // its Boost graph code does not compile cleanly under -Wall with GCC 12.)
+  auto above = [&](const Point& q) { return q.y() >= y; };
+  auto crossing = [&](const Point& a, const Point& b) {
+    const Point& lo = above(a) ? b : a;
+    const Point& hi = above(a) ? a : b;
+    if (hi.y() == y) return Point(hi.x(), y, hi.z());  // the vertex itself, not a rounding of it
+    const double t = (y - lo.y()) / (hi.y() - lo.y());
+    return Point(lo.x() + t * (hi.x() - lo.x()), y, lo.z() + t * (hi.z() - lo.z()));
+  };
+  bool origin = false;
+  double ox = 0, oz = 0, a2 = 0, cx = 0, cz = 0;
+  if (mesh->lo().y <= y && y <= mesh->hi().y) {
+    for (auto f : m.faces()) {
+      // Walking the face's edges in its (outward, counter-clockwise) order, the segment runs
+      // from the edge that goes down through the plane to the one that comes back up: the
+      // neighbour across an edge walks it the other way, so the segments chain head to tail
+      // and the loops are oriented by the surface (a hole runs against its outer loop).
+      Point from, to;
+      int found = 0;
+      for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+        const Point& a = m.point(m.source(h));
+        const Point& b = m.point(m.target(h));
+        if (above(a) == above(b)) continue;
+        if (above(a)) from = crossing(a, b);
+        else to = crossing(a, b);
+        ++found;
+      }
+      if (found != 2 || from == to) continue;  // not crossing, or through a vertex only
+      impl->segments.emplace_back(from, to);
+      // Area and centroid by the shoelace formula in (x, z), about the first point (digits,
+      // as for the volume): the loops' orientation gives holes the other sign.
+      if (!origin) { ox = from.x(); oz = from.z(); origin = true; }
+      const double xa = from.x() - ox, za = from.z() - oz, xb = to.x() - ox, zb = to.z() - oz;
+      const double c = xa * zb - xb * za;
+      a2 += c;
+      cx += (xa + xb) * c;
+      cz += (za + zb) * c;
+    }
+  }
+  impl->area = std::fabs(0.5 * a2);
+  impl->centroid = a2 != 0 ? Vec3{ox + cx / (3 * a2), 0.0, oz + cz / (3 * a2)} : Vec3{};
+  if (!impl->segments.empty()) {
+    impl->tree = std::make_unique<SegmentTree>(impl->segments.cbegin(), impl->segments.cend());
+    impl->tree->accelerate_distance_queries();
+  }
+  return std::make_shared<const MeshSection>(std::move(impl), mesh, y);
+}
+
+bool MeshSection::empty() const {
+  // A plane that only grazes the mesh (along an edge, through a vertex) encloses nothing.
+  const double extent = std::max(hi_.x - lo_.x, hi_.z - lo_.z);
+  return impl_->segments.empty() || !(impl_->area > 1e-12 * extent * extent);
+}
+std::size_t MeshSection::segments() const { return impl_->segments.size(); }
+double MeshSection::area() const { return impl_->area; }
+Vec3 MeshSection::centroid() const { return impl_->centroid; }
+
+bool MeshSection::inside(const Vec3& p) const { return mesh_->inside({p.x, y_, p.z}); }
+
+bool MeshSection::touchesSquare(const Vec3& p, double h) const {
+  if (!impl_->tree) return false;
+  return impl_->tree->do_intersect(CGAL::Bbox_3(p.x - h, y_ - h, p.z - h, p.x + h, y_ + h, p.z + h));
+}
+
+double MeshSection::distanceWithin(const Vec3& p, double limit) const {
+  if (!touchesSquare(p, limit)) return std::numeric_limits<double>::infinity();
+  // The segments lie in the plane and so does the query point: the distance is the plane's.
+  return std::sqrt(impl_->tree->squared_distance(Point(p.x, y_, p.z)));
 }
 
 }  // namespace tsunagi

@@ -56,6 +56,36 @@ Triangles sphereTriangles(const Vec3& center, double radius, int level) {
   return t;
 }
 
+Triangles cylinderTriangles(const Vec3& center, double radius, double length, int axis, int sides) {
+  // Built about the local axis w, then (u, v, w) mapped to (x, y, z) by a cyclic permutation,
+  // which keeps the faces' outward orientation.
+  auto place = [&](double u, double v, double w) {
+    Vec3 q;
+    q[(axis + 1) % 3] = u;
+    q[(axis + 2) % 3] = v;
+    q[axis] = w;
+    return center + q;
+  };
+  Triangles t;
+  const double h = 0.5 * length;
+  for (int i = 0; i < sides; ++i) {
+    const double a = 2 * 3.14159265358979323846 * i / sides;
+    t.vertices.push_back(place(radius * std::cos(a), radius * std::sin(a), -h));  // 2i: bottom ring
+    t.vertices.push_back(place(radius * std::cos(a), radius * std::sin(a), h));   // 2i + 1: top ring
+  }
+  const std::size_t bottom = t.vertices.size(), top = bottom + 1;
+  t.vertices.push_back(place(0, 0, -h));
+  t.vertices.push_back(place(0, 0, h));
+  for (int i = 0; i < sides; ++i) {
+    const std::size_t b0 = 2 * i, t0 = b0 + 1, b1 = 2 * ((i + 1) % sides), t1 = b1 + 1;
+    t.faces.push_back({b0, b1, t1});
+    t.faces.push_back({b0, t1, t0});
+    t.faces.push_back({bottom, b1, b0});
+    t.faces.push_back({top, t0, t1});
+  }
+  return t;
+}
+
 bool writeStl(const std::string& path, const Triangles& t, bool binary) {
   std::ofstream out(path, binary ? std::ios::binary : std::ios::out);
   if (!out) return false;
