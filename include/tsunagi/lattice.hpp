@@ -39,10 +39,14 @@ Box simulationDomain(const SceneSpec& scene);
 /// All generated particles are appended as owned. Rigid particles get group = body index,
 /// paddle particles group = wave-maker index (kind Wall/Dummy), others -1.
 /// What the generation of one slab found wrong (the caller reduces over ranks): lattice
-/// points of a body taken by a wall/solid/paddle, and points inside two bodies.
+/// points of a body taken by a wall/solid/paddle, and points inside two bodies; and for the
+/// geometry items from meshes, the lattice points inside each (a solid's or a fluid's mesh, a
+/// tank's wet region; in 2D the mesh's cut), before the priorities give them to one item: a
+/// mesh thinner than the lattice has none.
 struct GenerationReport {
   std::vector<std::int64_t> bodyInSolid;     // per body
   std::vector<std::int64_t> bodyPairOverlap; // nb x nb, [a * nb + b] for a < b
+  std::vector<std::int64_t> meshPoints;      // per geometry item (0 for boxes and terrains)
 };
 void generateParticles(const SceneSpec& scene, int part, int parts, Particles& out,
                        GenerationReport* report = nullptr);

@@ -101,6 +101,7 @@ class Simulation {
   void checkHealth();
   // Set-up and outputs.
   void refuseIfTooLarge() const;
+  void warnOfEmptyMeshes();
   void setUpBodies();
   void computeDiagnostics();
   void writeOutputs(bool force);
@@ -162,6 +163,7 @@ class Simulation {
   bool referenceIdleWarned_ = false, referenceVoidWarned_ = false;
   std::int64_t initialCounts_[4] = {0, 0, 0, 0};
   std::int64_t initialTotal_ = 0;
+  std::vector<std::int64_t> meshPoints_;  // per geometry item from a mesh: lattice points inside it (all ranks)
 
   // Probes: moving-average windows of pressure probes (time, value, dt).
   struct Sample { double t, value, dt; };

@@ -100,6 +100,10 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
 
   GenerationReport report;
   generateParticles(scene_, rank_, size_, p_, &report);
+  meshPoints_ = report.meshPoints;
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, meshPoints_.data(), static_cast<int>(meshPoints_.size()), MPI_INT64_T,
+                            MPI_SUM, comm_));
+  warnOfEmptyMeshes();
   if (!scene_.bodies.empty()) {
     TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, report.bodyInSolid.data(), static_cast<int>(report.bodyInSolid.size()),
                               MPI_INT64_T, MPI_SUM, comm_));

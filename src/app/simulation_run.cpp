@@ -77,6 +77,42 @@ double memoryPerParticle(const SceneSpec& scene, const MpsConstants& c, bool has
   return fields * 1.5 + nbrs + ppe;
 }
 
+namespace {
+/// "the solid mesh 'plate.stl'": a geometry item from a mesh, for messages.
+std::string meshItemText(const GeometrySpec& g) {
+  const char* type = g.type == GeometryType::Tank ? "tank" : g.type == GeometryType::SolidBox ? "solid" : "fluid";
+  return std::string("the ") + type + " mesh '" + g.mesh->name() + "'";
+}
+}  // namespace
+
+void Simulation::warnOfEmptyMeshes() {
+  // A geometry mesh with no lattice point inside it is thinner than the spacing everywhere (a
+  // plate, a wall drawn as a sheet, a mesh in metres scaled as millimetres): nothing of it is
+  // generated. A warning, not an error as for a body (which cannot move without mass): the
+  // rest of the scene still runs, as a coarse trial run of a detailed scene would want; where
+  // all the water is gone, "the fluid boxes hold no particle" stops the run.
+  for (std::size_t g = 0; g < scene_.geometry.size(); ++g) {
+    const GeometrySpec& gs = scene_.geometry[g];
+    if (!gs.mesh || meshPoints_[g] > 0) continue;
+    int thin = 0;  // the first of the axes that are thinnest but for round-off (a cube's: x)
+    for (int k = 0; k < 3; ++k) {
+      if (scene_.dimension == 2 && k == 1) continue;
+      if (gs.box.hi[k] - gs.box.lo[k] < (1 - 1e-9) * (gs.box.hi[thin] - gs.box.lo[thin])) thin = k;
+    }
+    std::ostringstream m;
+    m << gs.where << ": geometry." << g << ": " << meshItemText(gs);
+    if (gs.section) m << " cut at y = " << gs.section->y() << " m";
+    m << (gs.type == GeometryType::Tank ? " holds no lattice point in its wet region" : " holds no lattice point")
+      << ": its smallest extent is " << gs.box.hi[thin] - gs.box.lo[thin] << " m (along " << "xyz"[thin]
+      << "), the spacing l0 = " << scene_.spacing << " m; "
+      << (gs.type == GeometryType::SolidBox ? "no wall is generated from it"
+          : gs.type == GeometryType::Tank   ? "no water fits in it"
+                                            : "no water is generated from it")
+      << " (refine 'spacing' below its thickness, or check its scale)";
+    scene_.warnings.push_back(m.str());
+  }
+}
+
 void Simulation::printCheck() {
   std::vector<long long> owned(static_cast<std::size_t>(size_)), ghosts(static_cast<std::size_t>(size_));
   long long mine = static_cast<long long>(p_.numOwned), myGhosts = static_cast<long long>(p_.numGhosts());
@@ -94,6 +130,30 @@ void Simulation::printCheck() {
   for (int k = 0; k < 4; ++k) std::cout << " " << names[k] << " " << initialCounts_[k];
   std::cout << " (total " << initialTotal_ << ")\n";
   for (int r = 0; r < size_; ++r) std::cout << "  rank " << r << ": " << owned[r] << " owned, " << ghosts[r] << " ghosts\n";
+  for (std::size_t g = 0; g < scene_.geometry.size(); ++g) {
+    const GeometrySpec& gs = scene_.geometry[g];
+    if (!gs.mesh) continue;
+    // The lattice points inside the mesh (whatever takes them), as l0^d each, against the
+    // mesh's own volume integral, or in 2D the area of its cut: as for a body's particles.
+    const double points = static_cast<double>(meshPoints_[g]) * std::pow(scene_.spacing, scene_.dimension);
+    const double mesh = gs.section ? gs.section->area() : gs.mesh->volume();
+    const double off = mesh > 0 ? points / mesh - 1 : 0;
+    const char* measure = gs.section ? "area" : "volume";
+    const char* unit = gs.section ? " m^2" : " m^3";
+    std::cout << "  geometry." << g << ": " << meshItemText(gs);
+    if (gs.section) std::cout << " cut at y = " << gs.section->y() << " m: " << gs.section->segments() << " segments, ";
+    else std::cout << ": " << gs.mesh->triangles() << " triangles, ";
+    std::cout << measure << " " << mesh << unit << " (lattice points " << points << unit << ", " << std::showpos
+              << 100 * off << std::noshowpos << " %)\n";
+    if (meshPoints_[g] > 0 && std::fabs(off) > 0.02)
+      std::cout << "warning: geometry." << g << ": the lattice points inside " << meshItemText(gs) << " hold "
+                << (gs.section ? "an area" : "a volume") << " that differs from the mesh" << (gs.section ? " cut" : "")
+                << "'s by " << 100 * off << " % (more than 2 %): the mesh is only a few spacings thick somewhere, and "
+                << (gs.type == GeometryType::SolidBox ? "its walls follow the lattice points, with gaps where it is thinner than l0"
+                    : gs.type == GeometryType::Tank   ? "the water it holds follows the lattice points"
+                                                      : "its water follows the lattice points")
+                << " (refine 'spacing' to bring them closer)\n";
+  }
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const BodySpec& spec = scene_.bodies[b];
     std::cout << "  body '" << spec.name << "': mass " << bodies_[b].mass << " kg, centre of mass ("

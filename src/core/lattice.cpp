@@ -144,16 +144,31 @@ int wallLayers(const SceneSpec& s) {
   return 1 + static_cast<int>(std::floor(s.mps.reRatio + 1e-9));
 }
 
-PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
+namespace {
+/// classifyPoint. With `meshPoints` (one count per geometry item) it also counts, for every
+/// item from a mesh, whether p lies inside the mesh (in 2D its cut; a tank's: its wet region),
+/// whatever then takes the point: an item thinner than the lattice has none (the generation
+/// report). `fluidInside` (one entry per item) then keeps a fluid mesh's answer for the fluid
+/// test below, which would otherwise ask the mesh a second time.
+PointClass classify(const SceneSpec& s, const Vec3& p, std::int64_t* meshPoints, signed char* fluidInside) {
   const int layers = wallLayers(s);
   // Solids first: tank walls, solid boxes, paddles. The smallest layer wins where they meet.
   int best = std::numeric_limits<int>::max();
   std::int32_t bestGroup = -1;
   bool deep = false;  // deep inside a solid: not generated, and nothing else may take its place
-  for (const auto& g : s.geometry) {
+  for (std::size_t gi = 0; gi < s.geometry.size(); ++gi) {
+    const GeometrySpec& g = s.geometry[gi];
     int layer = 0;
     if (g.type == GeometryType::Tank) layer = geometryTankLayer(s, g, p);
     else if (g.type == GeometryType::SolidBox) layer = geometrySolidLayer(s, g, p);
+    if (meshPoints && g.mesh) {
+      if (g.type == GeometryType::Tank) meshPoints[gi] += layer == 0;  // a mesh tank's 0: inside its wet region
+      else if (g.type == GeometryType::SolidBox) meshPoints[gi] += layer > 0;
+      else {
+        fluidInside[gi] = g.box.contains(p) && meshInside(*g.mesh, g.section.get(), p);
+        meshPoints[gi] += fluidInside[gi];
+      }
+    }
     if (layer > 0 && layer <= layers && layer < best) { best = layer; bestGroup = -1; }
     if (g.type == GeometryType::SolidBox && layer > layers) deep = true;
   }
@@ -167,10 +182,13 @@ PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
     if (solidLayer(s, w.paddle, p) > layers) return {false, Kind::Fluid, -1};
   for (std::size_t b = 0; b < s.bodies.size(); ++b)
     if (insideBody(s, s.bodies[b], p)) return {true, Kind::Rigid, static_cast<std::int32_t>(b)};
-  for (const auto& g : s.geometry) {
+  for (std::size_t gi = 0; gi < s.geometry.size(); ++gi) {
+    const GeometrySpec& g = s.geometry[gi];
     if (g.type != GeometryType::FluidBox) continue;
-    if (g.mesh ? !(g.box.contains(p) && meshInside(*g.mesh, g.section.get(), p)) : !insideHalfOpen(s, g.box, p))
-      continue;
+    const bool in = !g.mesh ? insideHalfOpen(s, g.box, p)
+                    : meshPoints ? fluidInside[gi] != 0
+                                 : g.box.contains(p) && meshInside(*g.mesh, g.section.get(), p);
+    if (!in) continue;
     // Fluid only inside a tank's wet region when the point lies within a tank's walls.
     bool blocked = false;
     for (const auto& t : s.geometry)
@@ -179,6 +197,9 @@ PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
   }
   return {false, Kind::Fluid, -1};
 }
+}  // namespace
+
+PointClass classifyPoint(const SceneSpec& s, const Vec3& p) { return classify(s, p, nullptr, nullptr); }
 
 namespace {
 /// Lattice points (i + 1/2) l0 in [lo, hi] along axis k, with a point within round-off of a
@@ -346,7 +367,9 @@ void generateParticles(const SceneSpec& s, int part, int parts, Particles& out, 
   if (report) {
     report->bodyInSolid.assign(nb, 0);
     report->bodyPairOverlap.assign(nb * nb, 0);
+    report->meshPoints.assign(s.geometry.size(), 0);
   }
+  std::vector<signed char> fluidInside(s.geometry.size(), 0);
   const double l0 = s.spacing;
   // In 128 bits: n[0] (up to 2^62) times the rank must not overflow.
   const auto slab = [&](int r) { return static_cast<std::int64_t>(static_cast<__int128>(lb.n[0]) * r / parts); };
@@ -356,7 +379,8 @@ void generateParticles(const SceneSpec& s, int part, int parts, Particles& out, 
       for (std::int64_t k = 0; k < lb.n[2]; ++k) {
         Vec3 p{(lb.lo[0] + i + 0.5) * l0, 0.0, (lb.lo[2] + k + 0.5) * l0};
         if (active(s, 1)) p.y = (lb.lo[1] + j + 0.5) * l0;
-        const PointClass pc = classifyPoint(s, p);
+        const PointClass pc =
+            classify(s, p, report ? report->meshPoints.data() : nullptr, report ? fluidInside.data() : nullptr);
         if (report && nb > 0) {
           int first = -1;
           for (std::size_t b = 0; b < nb; ++b) {

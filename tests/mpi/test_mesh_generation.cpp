@@ -6,6 +6,8 @@
 // In 2D the same meshes, extruded along y, are cut by a plane y = const: the cut gives the 2D
 // box primitive's particles as a tank, a solid, a fluid and a body, also where the surface is
 // oblique to the plane (a slab rotated about x: its layers follow the in-plane distance).
+// The generation report counts the lattice points inside each geometry mesh over the ranks
+// (none for a mesh thinner than the lattice: the warning of docs/scene.md).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -267,4 +269,37 @@ geometry:
   }
   EXPECT_EQ(walls, 2u * 6 + 2u * 6);  // the ring next to its faces; by the 3D distance also the next ring in z
   EXPECT_EQ(dummies, 6u * 8 - 24);
+}
+
+// ---- the lattice points inside each geometry mesh (GenerationReport::meshPoints) ----
+
+TEST(MeshGeneration, ReportCountsTheLatticePointsInsideEachMesh) {
+  // Counted before the priorities, summed over the ranks' slabs: the tank mesh's wet region
+  // (10 x 6 x 10), the block as a solid (2 x 6 x 3, also where the tank's walls or the fluid
+  // might take it), the same block as a fluid, and a 6 mm cube between the lattice points (none).
+  const std::string yaml = R"(
+dimension: 3
+spacing: 0.01
+time: {end: 0.01}
+geometry:
+  - {type: tank, shape: mesh, file: )" + dir() + R"(/tank_mm.stl, scale: 0.001}
+  - {type: fluid, shape: mesh, file: )" + dir() + R"(/block_mm.stl, scale: 0.001, rotate: [0, 0, 90]}
+  - {type: solid, shape: mesh, file: )" + dir() + R"(/block_mm.stl, scale: 0.001, rotate: [0, 0, 90]}
+  - {type: solid, shape: mesh, file: )" + dir() + R"(/cube_mm.stl, scale: 0.0003, translate: [0.0705, 0.0305, 0.0705]}
+  - {type: fluid, min: [0, 0, 0], max: [0.1, 0.06, 0.05]}
+)";
+  const SceneSpec s = parseScene(Config::fromString(yaml, "mesh_test.yaml"));
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  Particles p;
+  GenerationReport report;
+  generateParticles(s, rank, size, p, &report);
+  ASSERT_EQ(report.meshPoints.size(), 5u);
+  ASSERT_EQ(MPI_Allreduce(MPI_IN_PLACE, report.meshPoints.data(), 5, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), MPI_SUCCESS);
+  EXPECT_EQ(report.meshPoints[0], 10 * 6 * 10);
+  EXPECT_EQ(report.meshPoints[1], 2 * 6 * 3);
+  EXPECT_EQ(report.meshPoints[2], 2 * 6 * 3);
+  EXPECT_EQ(report.meshPoints[3], 0);
+  EXPECT_EQ(report.meshPoints[4], 0);  // a box: not counted
 }

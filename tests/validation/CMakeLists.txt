@@ -282,11 +282,19 @@ set_tests_properties(validation.mesh_body_check PROPERTIES LABELS validation PRO
                      PASS_REGULAR_EXPRESSION "volume 1.728e-06 m\\^3 \\(particles 1e-06 m\\^3, -42.1296 %\\).*warning: body 'cube': its particles' volume differs from its mesh's by -42.1296 %")
 
 # The same in 2D, on the mesh's cut (tests/validation/mesh_cut_check.yaml): --check prints a
-# mesh body's cut area against its particles' and warns past 2 %.
+# mesh body's cut area against its particles' and warns past 2 %; a solid mesh whose cut holds no
+# lattice point is a warning with the file, its smallest extent and the spacing.
 add_test(NAME validation.mesh_cut_check COMMAND $<TARGET_FILE:tsunagi> ${V}/mesh_cut_check.yaml --check)
 set_tests_properties(validation.mesh_cut_check PROPERTIES LABELS validation PROCESSORS 1
                      ENVIRONMENT "${TSUNAGI_TEST_ENV}"
-                     PASS_REGULAR_EXPRESSION "mesh [^\n]*mesh_box_mm.stl cut at y = 0.006 m: 8 segments, area 0.000144 m\\^2 \\(particles 0.0001 m\\^2, -30.5556 %\\), centroid \\(0.046, 0.066\\) m\nwarning: body 'cube': its particles' area differs from its mesh cut's by -30.5556 %")
+                     PASS_REGULAR_EXPRESSION "warning: [^\n]*mesh_cut_check.yaml:12:5: geometry.2: the solid mesh '[^']*mesh_box_mm.stl' cut at y = 0.003 m holds no lattice point: its smallest extent is 0.006 m \\(along x\\), the spacing l0 = 0.01 m; no wall is generated from it.*mesh [^\n]*mesh_box_mm.stl cut at y = 0.006 m: 8 segments, area 0.000144 m\\^2 \\(particles 0.0001 m\\^2, -30.5556 %\\), centroid \\(0.046, 0.066\\) m\nwarning: body 'cube': its particles' area differs from its mesh cut's by -30.5556 %")
+
+# A solid mesh thinner than the spacing in 3D (tests/validation/mesh_thin_check.yaml): a 6 mm
+# cube between the lattice points of l0 = 10 mm holds none, and the run and --check say so.
+add_test(NAME validation.mesh_thin_check COMMAND $<TARGET_FILE:tsunagi> ${V}/mesh_thin_check.yaml --check)
+set_tests_properties(validation.mesh_thin_check PROPERTIES LABELS validation PROCESSORS 1
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "warning: [^\n]*mesh_thin_check.yaml:10:5: geometry.2: the solid mesh '[^']*mesh_box_mm.stl' holds no lattice point: its smallest extent is 0.006 m \\(along x\\), the spacing l0 = 0.01 m; no wall is generated from it \\(refine 'spacing' below its thickness, or check its scale\\).*geometry.2: the solid mesh '[^']*mesh_box_mm.stl': 12 triangles, volume 2.16e-07 m\\^3 \\(lattice points 0 m\\^3, -100 %\\)")
 
 # A dam break hitting one cube (Canelas et al. 2016, issue #30 item 6): the archived run of
 # input/contact/canelas_cube_3d.yaml (docs/data/canelas_cube, a 3D run of tens of minutes, not
