@@ -100,6 +100,10 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
 
   GenerationReport report;
   generateParticles(scene_, rank_, size_, p_, &report);
+  meshPoints_ = report.meshPoints;
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, meshPoints_.data(), static_cast<int>(meshPoints_.size()), MPI_INT64_T,
+                            MPI_SUM, comm_));
+  warnOfEmptyMeshes();
   if (!scene_.bodies.empty()) {
     TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, report.bodyInSolid.data(), static_cast<int>(report.bodyInSolid.size()),
                               MPI_INT64_T, MPI_SUM, comm_));
@@ -252,10 +256,12 @@ void Simulation::setUpBodies() {
         half = {spec.radius, spec.radius, spec.radius};
         half[spec.axis] = 0.5 * spec.length;
         break;
-      case BodyShape::Mesh:
-        half = 0.5 * (spec.mesh->hi() - spec.mesh->lo());
-        mid = 0.5 * (spec.mesh->hi() + spec.mesh->lo());
+      case BodyShape::Mesh: {
+        const Box bb = bodyBounds(spec);  // in 2D the cut's bounds, not the whole mesh's
+        half = 0.5 * (bb.hi - bb.lo);
+        mid = 0.5 * (bb.hi + bb.lo);
         break;
+      }
     }
     const Eigen::Vector3d lo = toEigen(mid - half) - bodies_[b].x, hi = toEigen(mid + half) - bodies_[b].x;
     auto corner = [&](bool x, bool y, bool z) {

@@ -43,13 +43,25 @@ int solidLayer(const SceneSpec& s, const Box& b, const Vec3& p) {
   return std::max(1, static_cast<int>(std::ceil(depth / s.spacing - 1e-9)));
 }
 
+/// A mesh item's questions, asked of its 2D cut in a 2D scene (in the plane: the distance to
+/// the cross-section, not to the 3D surface) and of the mesh itself in 3D.
+bool meshInside(const SurfaceMesh& m, const MeshSection* cut, const Vec3& p) {
+  return cut ? cut->inside(p) : m.inside(p);
+}
+double meshDistanceWithin(const SurfaceMesh& m, const MeshSection* cut, const Vec3& p, double limit) {
+  return cut ? cut->distanceWithin(p, limit) : m.distanceWithin(p, limit);
+}
+bool meshTouches(const SurfaceMesh& m, const MeshSection* cut, const Vec3& p, double halfEdge) {
+  return cut ? cut->touchesSquare(p, halfEdge) : m.touchesCube(p, halfEdge);
+}
+
 /// Layer of a point inside a solid mesh, counted from the surface as for a box (the distance
 /// to the nearest face of a box is its distance to the surface): 0 when outside. Periodic
 /// axes are not special for a mesh.
 int meshSolidLayer(const SceneSpec& s, const GeometrySpec& g, const Vec3& p) {
-  if (!g.box.contains(p) || !g.mesh->inside(p)) return 0;
+  if (!g.box.contains(p) || !meshInside(*g.mesh, g.section.get(), p)) return 0;
   const int layers = wallLayers(s);  // deeper than this: only "deep" matters, not how deep
-  const double d = g.mesh->distanceWithin(p, (layers + 0.5) * s.spacing);
+  const double d = meshDistanceWithin(*g.mesh, g.section.get(), p, (layers + 0.5) * s.spacing);
   if (!std::isfinite(d)) return layers + 1;
   return std::max(1, static_cast<int>(std::ceil(d / s.spacing - 1e-9)));
 }
@@ -64,9 +76,9 @@ int meshTankLayer(const SceneSpec& s, const GeometrySpec& g, const Vec3& p) {
   const double wall = (layers + 1e-9) * s.spacing;
   for (int k = 0; k < 3; ++k)
     if (p[k] < g.box.lo[k] - wall || p[k] > g.box.hi[k] + wall) return layers + 1;
-  if (g.mesh->inside(p)) return 0;
+  if (meshInside(*g.mesh, g.section.get(), p)) return 0;
   for (int L = 1; L <= layers; ++L)
-    if (g.mesh->touchesCube(p, (L + 1e-9) * s.spacing)) return L;
+    if (meshTouches(*g.mesh, g.section.get(), p, (L + 1e-9) * s.spacing)) return L;
   return layers + 1;
 }
 
@@ -102,7 +114,7 @@ bool insideBody(const SceneSpec& s, const BodySpec& b, const Vec3& p) {
   const Vec3 r = p - b.center;
   switch (b.shape) {
     case BodyShape::Mesh:
-      return bodyBounds(b).contains(p) && b.mesh->inside(p);
+      return bodyBounds(b).contains(p) && meshInside(*b.mesh, b.section.get(), p);
     case BodyShape::Box:
       for (int k = 0; k < 3; ++k)
         if (active(s, k) && !(r[k] >= -0.5 * b.size[k] - 1e-12 && r[k] < 0.5 * b.size[k] - 1e-12)) return false;
@@ -132,16 +144,31 @@ int wallLayers(const SceneSpec& s) {
   return 1 + static_cast<int>(std::floor(s.mps.reRatio + 1e-9));
 }
 
-PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
+namespace {
+/// classifyPoint. With `meshPoints` (one count per geometry item) it also counts, for every
+/// item from a mesh, whether p lies inside the mesh (in 2D its cut; a tank's: its wet region),
+/// whatever then takes the point: an item thinner than the lattice has none (the generation
+/// report). `fluidInside` (one entry per item) then keeps a fluid mesh's answer for the fluid
+/// test below, which would otherwise ask the mesh a second time.
+PointClass classify(const SceneSpec& s, const Vec3& p, std::int64_t* meshPoints, signed char* fluidInside) {
   const int layers = wallLayers(s);
   // Solids first: tank walls, solid boxes, paddles. The smallest layer wins where they meet.
   int best = std::numeric_limits<int>::max();
   std::int32_t bestGroup = -1;
   bool deep = false;  // deep inside a solid: not generated, and nothing else may take its place
-  for (const auto& g : s.geometry) {
+  for (std::size_t gi = 0; gi < s.geometry.size(); ++gi) {
+    const GeometrySpec& g = s.geometry[gi];
     int layer = 0;
     if (g.type == GeometryType::Tank) layer = geometryTankLayer(s, g, p);
     else if (g.type == GeometryType::SolidBox) layer = geometrySolidLayer(s, g, p);
+    if (meshPoints && g.mesh) {
+      if (g.type == GeometryType::Tank) meshPoints[gi] += layer == 0;  // a mesh tank's 0: inside its wet region
+      else if (g.type == GeometryType::SolidBox) meshPoints[gi] += layer > 0;
+      else {
+        fluidInside[gi] = g.box.contains(p) && meshInside(*g.mesh, g.section.get(), p);
+        meshPoints[gi] += fluidInside[gi];
+      }
+    }
     if (layer > 0 && layer <= layers && layer < best) { best = layer; bestGroup = -1; }
     if (g.type == GeometryType::SolidBox && layer > layers) deep = true;
   }
@@ -155,9 +182,13 @@ PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
     if (solidLayer(s, w.paddle, p) > layers) return {false, Kind::Fluid, -1};
   for (std::size_t b = 0; b < s.bodies.size(); ++b)
     if (insideBody(s, s.bodies[b], p)) return {true, Kind::Rigid, static_cast<std::int32_t>(b)};
-  for (const auto& g : s.geometry) {
+  for (std::size_t gi = 0; gi < s.geometry.size(); ++gi) {
+    const GeometrySpec& g = s.geometry[gi];
     if (g.type != GeometryType::FluidBox) continue;
-    if (g.mesh ? !(g.box.contains(p) && g.mesh->inside(p)) : !insideHalfOpen(s, g.box, p)) continue;
+    const bool in = !g.mesh ? insideHalfOpen(s, g.box, p)
+                    : meshPoints ? fluidInside[gi] != 0
+                                 : g.box.contains(p) && meshInside(*g.mesh, g.section.get(), p);
+    if (!in) continue;
     // Fluid only inside a tank's wet region when the point lies within a tank's walls.
     bool blocked = false;
     for (const auto& t : s.geometry)
@@ -166,6 +197,9 @@ PointClass classifyPoint(const SceneSpec& s, const Vec3& p) {
   }
   return {false, Kind::Fluid, -1};
 }
+}  // namespace
+
+PointClass classifyPoint(const SceneSpec& s, const Vec3& p) { return classify(s, p, nullptr, nullptr); }
 
 namespace {
 /// Lattice points (i + 1/2) l0 in [lo, hi] along axis k, with a point within round-off of a
@@ -321,7 +355,7 @@ Box simulationDomain(const SceneSpec& s) {
 }
 
 Box bodyBounds(const BodySpec& b) {
-  if (b.shape == BodyShape::Mesh) return Box{b.mesh->lo(), b.mesh->hi()};
+  if (b.shape == BodyShape::Mesh) return b.section ? Box{b.section->lo(), b.section->hi()} : Box{b.mesh->lo(), b.mesh->hi()};
   Vec3 half = b.shape == BodyShape::Box ? 0.5 * b.size : Vec3{b.radius, b.radius, b.radius};
   if (b.shape == BodyShape::Cylinder) half[b.axis] = std::max(b.radius, 0.5 * b.length);
   return Box{b.center - half, b.center + half};
@@ -333,7 +367,9 @@ void generateParticles(const SceneSpec& s, int part, int parts, Particles& out, 
   if (report) {
     report->bodyInSolid.assign(nb, 0);
     report->bodyPairOverlap.assign(nb * nb, 0);
+    report->meshPoints.assign(s.geometry.size(), 0);
   }
+  std::vector<signed char> fluidInside(s.geometry.size(), 0);
   const double l0 = s.spacing;
   // In 128 bits: n[0] (up to 2^62) times the rank must not overflow.
   const auto slab = [&](int r) { return static_cast<std::int64_t>(static_cast<__int128>(lb.n[0]) * r / parts); };
@@ -343,7 +379,8 @@ void generateParticles(const SceneSpec& s, int part, int parts, Particles& out, 
       for (std::int64_t k = 0; k < lb.n[2]; ++k) {
         Vec3 p{(lb.lo[0] + i + 0.5) * l0, 0.0, (lb.lo[2] + k + 0.5) * l0};
         if (active(s, 1)) p.y = (lb.lo[1] + j + 0.5) * l0;
-        const PointClass pc = classifyPoint(s, p);
+        const PointClass pc =
+            classify(s, p, report ? report->meshPoints.data() : nullptr, report ? fluidInside.data() : nullptr);
         if (report && nb > 0) {
           int first = -1;
           for (std::size_t b = 0; b < nb; ++b) {
