@@ -11,7 +11,11 @@ namespace tsunagi {
 
 class NeighbourList {
  public:
-  /// Pairs (i owned, j any, j != i) with |r_j - r_i| < cutoff at the time of the build.
+  /// Pairs (i owned, j any, j != i) with |r_j - r_i| < cutoff at the time of the build. A
+  /// dummy particle's row holds only its wall-particle neighbours: a dummy's one use of its
+  /// neighbours is the wall pressure it takes (extrapolateDummyPressure); its number density
+  /// is not needed, and a full row for every dummy (a third of a tank's particles) would be
+  /// built, stored and read for nothing.
   void build(const Particles& p, double cutoff, int dimension);
   /// No pairs: `owned` empty rows (a scene without fluid reads no neighbours).
   void clear(std::size_t owned) {
@@ -29,7 +33,8 @@ class NeighbourList {
  private:
   std::vector<std::uint64_t> start_;
   std::vector<std::uint32_t> index_;
-  std::vector<std::uint32_t> binStart_, binOrder_;  // reused between builds
+  std::vector<std::uint32_t> binStart_, binOrder_, binFill_;  // reused between builds
+  std::vector<Vec3> binned_;  // positions in bin order, reused between builds
   double cutoff_ = 0;
 };
 

@@ -32,20 +32,19 @@ void NeighbourList::build(const Particles& p, double cutoff, int dimension) {
   for (std::size_t i = 0; i < n; ++i) ++binStart_[binOf(p.position[i]) + 1];
   for (std::size_t b = 0; b < nbins; ++b) binStart_[b + 1] += binStart_[b];
   binOrder_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(binStart_.begin(), binStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) binOrder_[fill[binOf(p.position[i])]++] = static_cast<std::uint32_t>(i);
-  }
+  binFill_.assign(binStart_.begin(), binStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) binOrder_[binFill_[binOf(p.position[i])]++] = static_cast<std::uint32_t>(i);
   const double c2 = cutoff * cutoff;
   const long dyRange = dimension == 2 ? 0 : 1;
   // Positions copied in bin order, so that the candidates of a bin column are read as one
   // contiguous run; the three z-bins of an (x, y) column are adjacent in this numbering. The
   // pairs and their order are those of a scan bin by bin (the kernels' sums do not change).
-  std::vector<Vec3> binned(n);
-  for (std::size_t s = 0; s < n; ++s) binned[s] = p.position[binOrder_[s]];
+  binned_.resize(n);
+  for (std::size_t s = 0; s < n; ++s) binned_[s] = p.position[binOrder_[s]];
   index_.reserve(owned * (dimension == 2 ? 16 : 48));
   for (std::size_t i = 0; i < owned; ++i) {
     const Vec3& xi = p.position[i];
+    const bool wallOnly = p.kind[i] == Kind::Dummy;
     const long cx = binCoord(xi, 0), cy = binCoord(xi, 1), cz = binCoord(xi, 2);
     const long zLo = std::max(0L, cz - 1), zHi = std::min(nb[2] - 1, cz + 1);
     for (long dx = -1; dx <= 1; ++dx) {
@@ -57,9 +56,9 @@ void NeighbourList::build(const Particles& p, double cutoff, int dimension) {
         const std::size_t column = static_cast<std::size_t>((bx * nb[1] + by) * nb[2]);
         const std::uint32_t sEnd = binStart_[column + static_cast<std::size_t>(zHi) + 1];
         for (std::uint32_t s = binStart_[column + static_cast<std::size_t>(zLo)]; s < sEnd; ++s) {
-          if (norm2(binned[s] - xi) >= c2) continue;
+          if (norm2(binned_[s] - xi) >= c2) continue;
           const std::uint32_t j = binOrder_[s];
-          if (j != i) index_.push_back(j);
+          if (j != i && (!wallOnly || p.kind[j] == Kind::Wall)) index_.push_back(j);
         }
       }
     }

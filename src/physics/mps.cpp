@@ -41,6 +41,11 @@ void numberDensity(Particles& p, const NeighbourList& nl, const MpsConstants& c,
   for (std::size_t i = 0; i < p.numOwned; ++i) {
     double n = 0;
     std::int32_t count = 0;
+    if (p.kind[i] == Kind::Dummy) {  // its list holds only walls (NeighbourList::build): not needed
+      p.numberDensity[i] = 0;
+      neighbourCount[i] = 0;
+      continue;
+    }
     for (const std::uint32_t j : nl.of(i)) {
       const double r2 = norm2(p.position[j] - p.position[i]);
       if (r2 >= re2) continue;

@@ -142,6 +142,9 @@ void expectAllIds(const Particles& p, std::int64_t total, const std::string& wha
     }
 }
 
+// The kinds the migration test gives its particles (by id); the other tests keep all fluid.
+Kind kindOf(std::int64_t id) { return static_cast<Kind>(id % 4); }
+
 struct Reference {
   double nd = 0;
   int count = 0;                        // within re
@@ -150,15 +153,23 @@ struct Reference {
 
 /// Brute force over the whole cloud and every periodic image. Image distances are formed
 /// as (x_j + shift) - x_i, exactly as the halo ships a shifted ghost, so the distances are
-/// bitwise those the neighbour list sees.
-Reference bruteForce(const Case& cs, const std::vector<Vec3>& all, std::int64_t i) {
+/// bitwise those the neighbour list sees. With `kinds`, a dummy particle's list holds only
+/// wall particles and its number density is not computed (0), as NeighbourList::build and
+/// numberDensity do.
+Reference bruteForce(const Case& cs, const std::vector<Vec3>& all, std::int64_t i, bool kinds) {
   Reference ref;
   const double re = kReRatio * kL0, re2 = re * re, cut = re + kSkin, cut2 = cut * cut;
   const Vec3 xi = all[static_cast<std::size_t>(i)];
   const std::vector<Vec3> shifts = cs.shifts();
+  const bool dummy = kinds && kindOf(i) == Kind::Dummy;
   for (std::size_t j = 0; j < all.size(); ++j)
     for (std::size_t s = 0; s < shifts.size(); ++s) {
       if (static_cast<std::int64_t>(j) == i && s == 0) continue;
+      if (dummy) {
+        if (kindOf(static_cast<std::int64_t>(j)) == Kind::Wall && norm2((all[j] + shifts[s]) - xi) < cut2)
+          ref.neighbours.push_back(static_cast<std::int64_t>(j));
+        continue;
+      }
       const double r2 = norm2((all[j] + shifts[s]) - xi);
       if (r2 < cut2) ref.neighbours.push_back(static_cast<std::int64_t>(j));
       if (r2 < re2) {
@@ -174,7 +185,7 @@ Reference bruteForce(const Case& cs, const std::vector<Vec3>& all, std::int64_t 
 /// against the brute force (by global id). Also checks ghost sanity. Returns the number of
 /// owned particles checked (summed over ranks).
 long expectNeighboursMatch(const Case& cs, Domain& dom, Particles& p, const std::vector<Vec3>& all,
-                           const std::string& what) {
+                           const std::string& what, bool kinds = false) {
   const MpsConstants c = latticeConstants(cs.dim, kL0, kReRatio);
   std::vector<std::int32_t> count;
   numberDensity(p, dom.neighbours(), c, count);
@@ -203,7 +214,7 @@ long expectNeighboursMatch(const Case& cs, Domain& dom, Particles& p, const std:
     const std::int64_t id = p.id[i];
     if (dec.ownerOf(p.position[i]) != rankOf()) fail("owned particle " + std::to_string(id) + " lies in another rank's block");
     if (norm2(p.position[i] - all[static_cast<std::size_t>(id)]) != 0.0) fail("particle " + std::to_string(id) + " moved");
-    const Reference ref = bruteForce(cs, all, id);
+    const Reference ref = bruteForce(cs, all, id, kinds);
     if (count[i] != ref.count)
       fail("particle " + std::to_string(id) + ": " + std::to_string(count[i]) + " neighbours within re, brute force " + std::to_string(ref.count));
     if (!(std::fabs(p.numberDensity[i] - ref.nd) <= 1e-12 * std::max(ref.nd, 1.0)))
@@ -266,7 +277,6 @@ TEST_P(DecompositionCase, DistributeKeepsParticlesAndFindsEveryNeighbour) {
 
 // ---- fields survive migration -----------------------------------------------------------
 
-Kind kindOf(std::int64_t id) { return static_cast<Kind>(id % 4); }
 std::int32_t groupOf(std::int64_t id) { return static_cast<std::int32_t>(id % 7) - 1; }
 Vec3 velocityOf(std::int64_t id) { return {1e-3 * static_cast<double>(id), -0.5 * static_cast<double>(id), std::sin(static_cast<double>(id))}; }
 double pressureOf(std::int64_t id) { return 1000.0 + 0.25 * static_cast<double>(id); }
@@ -358,7 +368,7 @@ TEST_P(DecompositionCase, MigrationCarriesEveryField) {
   EXPECT_EQ(bad, 0);
   // Number density after the move against the brute force at the new positions (this also
   // checks the owned positions, bit for bit, and the ghost images).
-  const long checked = expectNeighboursMatch(cs, dom, p, all, cs.name + " after migration");
+  const long checked = expectNeighboursMatch(cs, dom, p, all, cs.name + " after migration", true);
   EXPECT_EQ(checked, cs.total());
 }
 
