@@ -296,6 +296,20 @@ set_tests_properties(validation.mesh_thin_check PROPERTIES LABELS validation PRO
                      ENVIRONMENT "${TSUNAGI_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "warning: [^\n]*mesh_thin_check.yaml:10:5: geometry.2: the solid mesh '[^']*mesh_box_mm.stl' holds no lattice point: its smallest extent is 0.006 m \\(along x\\), the spacing l0 = 0.01 m; no wall is generated from it \\(refine 'spacing' below its thickness, or check its scale\\).*geometry.2: the solid mesh '[^']*mesh_box_mm.stl': 12 triangles, volume 2.16e-07 m\\^3 \\(lattice points 0 m\\^3, -100 %\\)")
 
+# The paper's flume from meshes (input/flume_2d_mesh.yaml: the seawall and apron and the
+# structure as meshes cut at y = 0) is the box flume, particle for particle, so its loads are the
+# box flume's exactly (issue #28 item 4): the particles at t = 0, every field equal, at l0 =
+# 0.005, 0.01 and 0.02 m on 1 and 2 ranks, and bodies.csv and probes.csv byte-identical after
+# 0.1 s at l0 = 0.01 m with the structure under water (its force up to 11 N/m). Tolerance: none.
+# It fails with the mesh structure half a spacing upstream (check_flume_mesh.py WORK --mesh-set
+# "bodies.0.translate=[14.495, 0.46]": the particles at 0.01 and 0.005 m, the byte comparisons)
+# and with the structure's mesh at its full 0.035 m, not 1 um short (the box body is half-open:
+# 20 particles against 15 at l0 = 0.01 m, the wet run's largest |fz| 16.1 N/m against 11.0).
+# Twelve short runs, 20-22 s on 2 cores busy with other runs.
+add_test(NAME validation.flume_mesh_is_the_box_flume COMMAND ${PY} ${V}/check_flume_mesh.py ${OUT}/flume_mesh)
+set_tests_properties(validation.flume_mesh_is_the_box_flume PROPERTIES LABELS "validation;mpi" PROCESSORS 2
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 300)
+
 # A dam break hitting one cube (Canelas et al. 2016, issue #30 item 6): the archived run of
 # input/contact/canelas_cube_3d.yaml (docs/data/canelas_cube, a 3D run of tens of minutes, not
 # repeated here) against the digitised experiment; check_canelas.py states each tolerance and why.
