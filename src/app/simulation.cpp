@@ -308,15 +308,19 @@ double Simulation::chooseTimeStep() const {
   // by the round-off of the summed time, the last step of a run would differ from the same
   // step of a longer run, and the run's final checkpoint would not continue it
   // byte-identically (--restart latest --set time.end=...).
-  std::vector<double> marks;
+  // Where a whole step would leave less than half a step before the mark, the two steps
+  // share what is left: a sliver of a step (17 us after 1 ms steps) solves the PPE with its
+  // number-density source weighted 1/dt^2 and kicks the fluid and every load by far more than
+  // a step's worth (a flume structure read 2866 N/m for 4 N/m in its last bodies.csv row).
+  auto landOn = [&dt](double left) {
+    if (!(left > 1e-12)) return;
+    if (dt > left - 1e-9 * dt) dt = left;
+    else if (left < 1.5 * dt) dt = 0.5 * left;
+  };
   for (const auto& b : scene_.bodies)
-    for (const auto& e : b.schedule) marks.push_back(e.until);
-  for (const double m : marks) {
-    const double left = m - t_;
-    if (left > 1e-12 && dt > left - 1e-9 * dt) dt = left;
-  }
+    for (const auto& e : b.schedule) landOn(e.until - t_);
   const double left = scene_.time.end - t_;
-  if (left > 1e-12 && dt > left - 1e-9 * dt && std::fabs(dt - left) > 1e-12) dt = left;
+  if (std::fabs(dt - left) > 1e-12) landOn(left);
   return dt;
 }
 
