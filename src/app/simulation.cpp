@@ -308,14 +308,20 @@ double Simulation::chooseTimeStep() const {
   // by the round-off of the summed time, the last step of a run would differ from the same
   // step of a longer run, and the run's final checkpoint would not continue it
   // byte-identically (--restart latest --set time.end=...).
-  // Where a whole step would leave less than half a step before the mark, the two steps
-  // share what is left: a sliver of a step (17 us after 1 ms steps) solves the PPE with its
-  // number-density source weighted 1/dt^2 and kicks the fluid and every load by far more than
-  // a step's worth (a flume structure read 2866 N/m for 4 N/m in its last bodies.csv row).
+  // The steps before a mark are evened out over the last kLandingSteps: the PPE weights its
+  // number-density source by 1/dt^2, so the pressure of water at rest scales as dt^-2 for a step
+  // after dt falls, and a sliver of a last step (17 us after 1 ms steps) kicked the fluid and
+  // every load (a fixed body in still water read 22,647 N for 100 N; halving the last step
+  // still read 202 N). Evened out, the step falls by at most 1/kLandingSteps once (about 10 %
+  // on the pressure for that step). A distance that is already a whole number of steps (a
+  // fixed step that divides the end time) is left alone, so such runs keep their steps.
+  constexpr double kLandingSteps = 20;
   auto landOn = [&dt](double left) {
     if (!(left > 1e-12)) return;
-    if (dt > left - 1e-9 * dt) dt = left;
-    else if (left < 1.5 * dt) dt = 0.5 * left;
+    if (dt > left - 1e-9 * dt) { dt = left; return; }
+    const double steps = left / dt;
+    if (steps >= kLandingSteps || std::fabs(steps - std::round(steps)) < 1e-6) return;
+    dt = left / std::ceil(steps);
   };
   for (const auto& b : scene_.bodies)
     for (const auto& e : b.schedule) landOn(e.until - t_);

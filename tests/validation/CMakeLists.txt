@@ -326,3 +326,11 @@ set_tests_properties(validation.canelas_cube_archive PROPERTIES LABELS validatio
 add_test(NAME validation.flume_containers_archive
          COMMAND ${PY} ${V}/check_flume_containers.py ${PROJECT_SOURCE_DIR}/docs/data/flume_containers)
 set_tests_properties(validation.flume_containers_archive PROPERTIES LABELS validation TIMEOUT 120)
+
+# The steps before time.end carry no load spike (check_last_step.py says why): the held block of
+# buoyancy_2d run to 0.10002 s, 20 us past a whole number of 1 ms steps; its last bodies.csv row
+# within 2 % of the steps before it (measured +0.18 %; a last step cut to the 20 us read 22,647 N
+# for 100 N, one halved 202 N). About 3 s.
+tsunagi_validation(last_step_load 1 --scene ${IN}/buoyancy_2d.yaml --out ${OUT}/last_step_load
+  --set time.end=0.10002 --set time.bodies_interval=1e-3 --set output.particles=false
+  -- ${V}/check_last_step.py {out})

@@ -127,8 +127,8 @@ drop_wall = lambda text: [",".join(c for i, c in enumerate(l.split(",")) if i !=
 ok &= tr.check(drop_wall(read("box", "diagnostics.csv")) == drop_wall(read("mesh", "diagnostics.csv")),
                "the wet run's diagnostics.csv identical but for wall_time_s")
 b = tr.read_csv(os.path.join(outs["mesh"], "bodies.csv"))
-fz = np.abs(b["fz"][:-1])  # not the last row: the step shortened to land on time.end (17 us), a spike
+fz = np.abs(b["fz"])
 ok &= tr.check(len(b["time"]) > 50 and fz.max() > 1.0,
                f"the structure carries a load: {len(b['time'])} rows, largest |fz| {fz.max():.3f} N/m, "
-               f"largest |fx| {np.abs(b['fx'][:-1]).max():.3f} N/m (before the last step)")
+               f"largest |fx| {np.abs(b['fx']).max():.3f} N/m")
 sys.exit(0 if ok else 1)
