@@ -115,7 +115,6 @@ GradientSums gradientSums(const Particles& p, const NeighbourList& nl, const Mps
   // side and two on the fluid side, and is pushed into the wall.
   const double re2 = c.re * c.re;
   GradientSums s;
-  s.pmin = p.pressure[i];
   if constexpr (kMoment) s.moment.setZero();
   double pmin = p.pressure[i];
   for (const std::uint32_t j : nl.of(i)) {
@@ -135,7 +134,7 @@ GradientSums gradientSums(const Particles& p, const NeighbourList& nl, const Mps
   // On the free surface the stencil is one-sided and the Phat term, (P_i - Phat) sum r w / r^2,
   // would push the particle out of the water whenever a neighbour's pressure is lower: the
   // surface particle uses its own pressure (with P = 0 there, as by default, nothing changes).
-  if (!p.surface[i]) s.pmin = pmin;
+  s.pmin = p.surface[i] ? p.pressure[i] : pmin;
   return s;
 }
 

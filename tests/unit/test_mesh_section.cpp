@@ -17,20 +17,12 @@
 #include "tsunagi/mesh.hpp"
 #include "tsunagi/mesh_shapes.hpp"
 #include "tsunagi/scene.hpp"
+#include "rigid_count.hpp"
 
 using namespace tsunagi;
 
 namespace {
 std::shared_ptr<const SurfaceMesh> meshOf(const Triangles& t) { return SurfaceMesh::fromTriangles(t.vertices, t.faces); }
-
-std::size_t rigidCount(const std::string& yaml) {
-  const SceneSpec s = parseScene(Config::fromString(yaml, "disk.yaml"));
-  Particles p;
-  generateParticles(s, 0, 1, p);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) n += p.kind[i] == Kind::Rigid;
-  return n;
-}
 }  // namespace
 
 TEST(MeshSection, CylinderAlongYCutAtItsMiddleIsADisk) {
