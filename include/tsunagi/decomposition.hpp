@@ -48,6 +48,7 @@ class Decomposition {
   const VoxelGrid& grid() const { return grid_; }
   long numBlocks() const { return nb_[0] * nb_[1] * nb_[2]; }
   long blockCount(int k) const { return nb_[k]; }
+  int voxelsPerBlock() const { return vpb_; }
   long blockOfVoxel(long vx, long vy, long vz) const;
   long blockOf(const Vec3& x) const;
   int ownerOfBlock(long b) const { return owner_[static_cast<std::size_t>(b)]; }

@@ -1,6 +1,7 @@
 #pragma once
 // Compact (CSR) neighbour lists of the owned particles into all local particles (owned and
-// ghosts), from a bin grid of edge >= cutoff: 27 bins in 3D, 9 in 2D. No communication.
+// ghosts), from a bin grid of edge cutoff / 2, reading for each particle only the bins the
+// sphere of the cutoff reaches. No communication.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -35,6 +36,7 @@ class NeighbourList {
   std::vector<std::uint32_t> index_;
   std::vector<std::uint32_t> binStart_, binOrder_, binFill_;  // reused between builds
   std::vector<Vec3> binned_;  // positions in bin order, reused between builds
+  std::vector<std::uint8_t> wallBinned_;  // 1 for a Wall particle, in bin order
   double cutoff_ = 0;
 };
 

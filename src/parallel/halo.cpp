@@ -69,25 +69,41 @@ void Halo::build(MPI_Comm comm, const Decomposition& dec, Particles& p) {
   std::map<int, Route> byRank;
   const long dyRange = g.dimension() == 2 ? 0 : 1;
   std::vector<std::pair<int, std::uint8_t>> targets;
+  // Along each axis, the distinct (block, periodic shift) of the voxels c - 1, c, c + 1: at
+  // most two in the usual case, so a particle asks for the owners of at most 8 blocks, not of
+  // its 27 neighbour voxels. A representative voxel stands for each block.
+  struct AxisBlock { long voxel, block; std::uint8_t code; };
+  const int vpb = dec.voxelsPerBlock();
   for (std::size_t i = 0; i < p.numOwned; ++i) {
-    const long c[3] = {g.coord(p.position[i], 0), g.coord(p.position[i], 1), g.coord(p.position[i], 2)};
+    AxisBlock axis[3][3];
+    int count[3] = {0, 0, 0};
+    bool none = false;
+    for (int k = 0; k < 3; ++k) {
+      const long c = g.coord(p.position[i], k);
+      const long range = (k == 1 && dyRange == 0) ? 0 : 1;
+      for (long d = -range; d <= range; ++d) {
+        long v = c + d;
+        std::uint8_t code = 0;
+        if (v < 0 || v >= g.count(k)) {
+          if (!g.periodic(k)) continue;
+          // Crossing the low side: the neighbour sees this particle shifted by +L.
+          const bool low = v < 0;
+          v = low ? v + g.count(k) : v - g.count(k);
+          code = static_cast<std::uint8_t>((low ? 1 : 2) * (k == 0 ? 1 : k == 1 ? 3 : 9));
+        }
+        const long b = v / vpb;
+        bool seen = false;
+        for (int m = 0; m < count[k]; ++m) seen = seen || (axis[k][m].block == b && axis[k][m].code == code);
+        if (!seen) axis[k][count[k]++] = {v, b, code};
+      }
+      none = none || count[k] == 0;
+    }
     targets.clear();
-    for (long dx = -1; dx <= 1; ++dx)
-      for (long dy = -dyRange; dy <= dyRange; ++dy)
-        for (long dz = -1; dz <= 1; ++dz) {
-          long v[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
-          std::uint8_t code = 0;
-          bool ok = true;
-          for (int k = 0; k < 3; ++k) {
-            if (v[k] >= 0 && v[k] < g.count(k)) continue;
-            if (!g.periodic(k)) { ok = false; break; }
-            // Crossing the low side: the neighbour sees this particle shifted by +L.
-            const bool low = v[k] < 0;
-            v[k] = low ? v[k] + g.count(k) : v[k] - g.count(k);
-            code = static_cast<std::uint8_t>(code + (low ? 1 : 2) * (k == 0 ? 1 : k == 1 ? 3 : 9));
-          }
-          if (!ok) continue;
-          const int owner = dec.ownerOfBlock(dec.blockOfVoxel(v[0], v[1], v[2]));
+    for (int a = 0; !none && a < count[0]; ++a)
+      for (int b = 0; b < count[1]; ++b)
+        for (int e = 0; e < count[2]; ++e) {
+          const std::uint8_t code = static_cast<std::uint8_t>(axis[0][a].code + axis[1][b].code + axis[2][e].code);
+          const int owner = dec.ownerOfBlock(dec.blockOfVoxel(axis[0][a].voxel, axis[1][b].voxel, axis[2][e].voxel));
           if (owner == rank && code == 0) continue;
           targets.emplace_back(owner, code);
         }

@@ -119,7 +119,14 @@ void PressureSolver::assemble(const Particles& p, const NeighbourList& nl, const
     entries_.push_back({static_cast<PetscInt>(p.ppeRow[i]), row_.diagonal});
     for (std::size_t m = 0; m < row_.columns.size(); ++m)
       entries_.push_back({static_cast<PetscInt>(row_.columns[m]), row_.values[m]});
-    std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) { return a.column < b.column; });
+    // Insertion sort: a row of some 33 entries arrives in bin order, mostly runs of rising
+    // columns, where it moves few entries (std::sort's set-up costs more on rows this short).
+    for (std::size_t m = 1; m < entries_.size(); ++m) {
+      const Entry e = entries_[m];
+      std::size_t k = m;
+      for (; k > 0 && entries_[k - 1].column > e.column; --k) entries_[k] = entries_[k - 1];
+      entries_[k] = e;
+    }
     PetscInt lastColumn = -1;
     CsrBlock* lastBlock = nullptr;
     for (const Entry& e : entries_) {
