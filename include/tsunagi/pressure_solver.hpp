@@ -31,7 +31,10 @@ struct PpeResult {
 
 class PressureSolver {
  public:
-  explicit PressureSolver(MPI_Comm comm);
+  /// keepHierarchyCost: the default of -ppe_amg_reuse (the set-up's cost in CG iterations
+  /// for the rule that keeps a BoomerAMG hierarchy across solves; 0 builds one every solve),
+  /// used when neither the scene nor the command line gives the option.
+  explicit PressureSolver(MPI_Comm comm, double keepHierarchyCost = 0);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;

@@ -70,10 +70,12 @@ void keepCsvRowsUpTo(const std::string& from, const std::string& path, double t)
 
 double memoryPerParticle(const SceneSpec& scene, const MpsConstants& c, bool hasFluid) {
   // Particle fields and ghosts, neighbour lists (N0 (1+skin)^d entries), and the PPE (about
-  // N0+1 nonzeros a row, AMG hierarchy about twice the matrix).
+  // N0+1 nonzeros a row: the matrix, hypre's copy and the AMG hierarchy, and the set-up's
+  // matrix while a hierarchy is kept, the default outside the paper's scheme).
   const double fields = static_cast<double>(Particles::bytesPerParticle(kAllFields));
   const double nbrs = c.N0 * std::pow(1 + scene.mps.skin / scene.mps.reRatio, scene.dimension) * 4.0;
-  const double ppe = hasFluid ? (c.N0 + 1) * 12.0 * 3.0 : 0.0;
+  const double matrixCopies = scene.mps.scheme == MpsScheme::Paper ? 3.0 : 4.0;
+  const double ppe = hasFluid ? (c.N0 + 1) * 12.0 * matrixCopies : 0.0;
   return fields * 1.5 + nbrs + ppe;
 }
 

@@ -44,14 +44,12 @@ void setDefaultPpeOptions() {
   // smoothing work per cycle at the same iteration count (docs/performance.md, "Smoother").
   setIfAbsent("-ppe_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi");
   setIfAbsent("-ppe_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi");
-  // Keep the AMG hierarchy across solves while the rows are the same particles and the
-  // iterations it adds stay below its set-up's cost, in CG iterations (0: build every solve).
-  setIfAbsent("-ppe_amg_reuse", "0");  // opt-in: a kept hierarchy slowed the solitary wave (docs/performance.md)
+  // -ppe_amg_reuse has no entry here: its default depends on the scheme (PressureSolver).
 }
 
 std::string PpeResult::reasonText() const { return KSPConvergedReasons[reason]; }
 
-PressureSolver::PressureSolver(MPI_Comm comm) : comm_(comm) {
+PressureSolver::PressureSolver(MPI_Comm comm, double keepHierarchyCost) : comm_(comm) {
   if (MPI_Comm_size(comm_, &size_) != MPI_SUCCESS) throw std::runtime_error("MPI_Comm_size failed");
   TSUNAGI_PETSC(KSPCreate(comm_, &ksp_));
   TSUNAGI_PETSC(KSPSetOptionsPrefix(ksp_, "ppe_"));
@@ -63,6 +61,7 @@ PressureSolver::PressureSolver(MPI_Comm comm) : comm_(comm) {
   TSUNAGI_PETSC(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
   TSUNAGI_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
   PetscBool set = PETSC_FALSE;
+  reuseCost_ = static_cast<PetscReal>(keepHierarchyCost);
   if (PetscOptionsGetReal(nullptr, "ppe_", "-amg_reuse", &reuseCost_, &set) != PETSC_SUCCESS || !(reuseCost_ >= 0))
     throw SceneError("PETSc option -ppe_amg_reuse must be a number >= 0 (0: a new AMG hierarchy every solve)");
   // -ppe_* options from the command line (and the scene's petsc: block) win over the defaults.
