@@ -16,7 +16,7 @@ void NeighbourList::build(const Particles& p, double cutoff, int dimension) {
     for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], x[k]); hi[k] = std::max(hi[k], x[k]); }
   // Bins of half the cutoff, and for each particle only the bins that can hold a point within
   // the cutoff of it: the columns (x, y) whose bin lies within the cutoff in the plane, and in
-  // each column the z-bins of the chord through the sphere. That reads about 2.6 times fewer
+  // each column the z-bins of the chord through the sphere. That reads 2.4 times fewer
   // candidates in 3D than the 27 bins of edge cutoff (docs/performance.md, "Neighbour lists").
   const double edge = 0.5 * cutoff;
   long nb[3];
@@ -50,11 +50,11 @@ void NeighbourList::build(const Particles& p, double cutoff, int dimension) {
   binned_.resize(n);
   for (std::size_t s = 0; s < n; ++s) binned_[s] = p.position[binOrder_[s]];
   // Rows are written without a branch per candidate (the store always happens, the end
-  // advances only for a pair): with the tight ranges above about 40 % of the candidates are
+  // advances only for a pair): with the tight ranges above 43 % of the candidates are
   // pairs, and a branch on each would be mispredicted often.
   wallBinned_.resize(n);
   for (std::size_t s = 0; s < n; ++s) wallBinned_[s] = p.kind[binOrder_[s]] == Kind::Wall;
-  index_.resize(std::max<std::size_t>(index_.capacity(), owned * (dimension == 2 ? 16 : 64)));
+  index_.resize(std::max<std::size_t>(index_.capacity(), owned * (dimension == 2 ? 16 : 48)));
   std::size_t end = 0;
   // Squared distance from coordinate x to the slab of bin b along axis k (0 inside it).
   auto gap2 = [&](double x, long b, int k) {

@@ -181,7 +181,8 @@ endforeach()
 # extrapolated surface pressure, collisions from 0.9 l0): the issue's three criteria (crest
 # within 5 % of H at 2.0 m, celerity within 3 %, trailing elevation below 10 % of H). At
 # dt_max = 2e-3 s (the scene's 1e-3 s costs twice the CI time), measured on 2 ranks: crest
-# -0.3 %, celerity -1.4 %, trailing 7.1 % of H; the crest at 4.0 m (not checked) is -7.4 %. With
+# -0.9 %, celerity +1.0 % (-2.1 % with a new AMG hierarchy every solve: the celerity moves by
+# +-1.5 % with round-off), trailing 7.5 % of H; the crest at 4.0 m (not checked) is -6.3 %. With
 # P = 0 on the surface particles (the scene's own mps line before the defaults changed): +0.2 %,
 # +2.2 %, 6.6 %, at 4.0 m +0.8 %; at 1e-3 s -1.0 %, -2.8 %, 5.0 %
 # (docs/validation.md, "Solitary wave"); at 3.9e-3 s (the acceleration limit) the wave decays,
