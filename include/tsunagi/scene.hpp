@@ -103,6 +103,10 @@ struct MpsSpec {
 
 /// The MpsSpec of a scheme, every other member at its default.
 MpsSpec mpsScheme(MpsScheme scheme);
+/// Whether the PPE keeps its AMG hierarchy across steps by default (-ppe_amg_reuse 6): not
+/// under the paper's plain MPS, which turns the different solver error of a kept hierarchy
+/// into 1- and 2-rank runs that drift apart (docs/performance.md).
+inline bool keepsAmgHierarchyByDefault(const MpsSpec& m) { return m.scheme != MpsScheme::Paper; }
 
 struct DomainSpec {
   bool given = false;

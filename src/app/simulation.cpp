@@ -154,11 +154,9 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
   if (hasFluid_ && scene_.fluid.reference.enabled) checkPressureReference();
   if (hasFluid_) {
     setDefaultPpeOptions();
-    // The BoomerAMG hierarchy is kept across steps while it pays (-ppe_amg_reuse 6, the
-    // set-up counted as 6 CG iterations: docs/performance.md, "Keeping the AMG hierarchy").
-    // Not under the paper's plain MPS, which amplifies the different solver error a kept
-    // hierarchy leaves: its 1-versus-2-rank dam break drifted 2.3 % apart in kinetic energy.
-    solver_ = std::make_unique<PressureSolver>(comm_, scene_.mps.scheme == MpsScheme::Paper ? 0.0 : 6.0);
+    // A kept hierarchy's set-up counts as 6 CG iterations in the rule that rebuilds it
+    // (docs/performance.md, "Keeping the AMG hierarchy").
+    solver_ = std::make_unique<PressureSolver>(comm_, keepsAmgHierarchyByDefault(scene_.mps) ? 6.0 : 0.0);
   }
 }
 

@@ -74,7 +74,7 @@ double memoryPerParticle(const SceneSpec& scene, const MpsConstants& c, bool has
   // matrix while a hierarchy is kept, the default outside the paper's scheme).
   const double fields = static_cast<double>(Particles::bytesPerParticle(kAllFields));
   const double nbrs = c.N0 * std::pow(1 + scene.mps.skin / scene.mps.reRatio, scene.dimension) * 4.0;
-  const double matrixCopies = scene.mps.scheme == MpsScheme::Paper ? 3.0 : 4.0;
+  const double matrixCopies = keepsAmgHierarchyByDefault(scene.mps) ? 4.0 : 3.0;
   const double ppe = hasFluid ? (c.N0 + 1) * 12.0 * matrixCopies : 0.0;
   return fields * 1.5 + nbrs + ppe;
 }
