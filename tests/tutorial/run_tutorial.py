@@ -24,7 +24,7 @@ import sys
 ap = argparse.ArgumentParser()
 ap.add_argument("tutorial")
 ap.add_argument("workdir")
-ap.add_argument("--limit", type=float, default=5.0, help="seconds before the stand-in srun sends SIGUSR1")
+ap.add_argument("--limit", type=float, default=2.0, help="seconds before the stand-in srun sends SIGUSR1 (the 3 s study runs in about 4.5 s on 2 quiet cores)")
 args = ap.parse_args()
 
 text = open(args.tutorial).read()
