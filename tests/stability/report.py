@@ -47,8 +47,7 @@ CASES = {
     "closed_box_paper": ("breakdown",
         "the same box under `mps.scheme: paper`: fluid particles accumulate in the row under the "
         "lid, the kinetic energy grows exponentially (e-folding about 0.1 s) and a particle is "
-        "finally shot through the lid at its corner, with the pressure level fixed or not. Without "
-        "gravity the box stays exactly at rest (details below)."),
+        "finally shot through the lid at its corner, with the pressure level fixed or not (below)."),
     "violent_dam_break": ("completed",
         "the column hits the near wall at about 2.8 m/s, runs up it and falls back as a sheet: "
         "impact pressures, compression (mean |n - n0|/n0 up to {eps_pct} %) and splashes over "
@@ -57,8 +56,9 @@ CASES = {
     "box_drop": ("completed",
         "the body's 5 m/s enters the Courant limit from the first step, the entry brakes it "
         "({body_box}) and it bobs back up. The splash throws {removed} particles over the side "
-        "walls and out of the domain (counted, legitimate). Spray used to pass between two wall "
-        "particles into the side walls; fixed by a fluid-wall collision distance of 0.75 l0 (below)."),
+        "walls and out of the domain (counted, legitimate); none passes into the side walls, which "
+        "a particle aimed between two wall particles would without the fluid-wall collision "
+        "distance of 0.75 l0 (docs/numerics.md, One step)."),
     "courant_limit": ("completed",
         "C = 1 allows steps in which particles move a whole spacing per step (post-step Courant "
         "number up to {post_courant}); the acceleration limit (0.1 sqrt(l0/g) = 3.2 ms) keeps the "
@@ -68,7 +68,7 @@ CASES = {
     "courant_limit_paper": ("breakdown",
         "the same run under `mps.scheme: paper`: as the column falls the velocity Courant limit "
         "lets particles close in on each other faster than the pressure can push back, and the "
-        "run breaks down when the front hits the wall (details below). Caught by the velocity "
+        "run breaks down when the front hits the wall (below). Caught by the velocity "
         "check with a clear message."),
     "dt_beyond_limit": ("completed",
         "the limiter takes 0.1 sqrt(l0 / g) = 3.2 ms at rest instead of the 0.1 s asked for, then "
@@ -248,10 +248,6 @@ def main(argv=None):
     w("- **no NaN**, no fluid particle inside a wall, PPE relative residual < 1e-7, and the case's body "
       "checks; with `--courant` the time step rule, every step.")
     w("")
-    w("A case that shows a defect the solver does not catch is *pending*: ctest reports it as skipped "
-      "while the defect is there and fails once it is gone (so that the mark is removed). The defects "
-      "are described below, each with a reproduction and a suggested fix.")
-    w("")
     w("Columns: *mass error* = final fluid volume error; *E/E0* = largest (E − W)/E0 over the outputs "
       "(final in brackets); *max speed* = the largest fluid speed at an output; *dt* = the range of the "
       "steps at the outputs (every step for the `dt_*` cases), s; *PPE* = the most iterations of any solve.")
@@ -308,82 +304,26 @@ def main(argv=None):
     return 0
 
 
-DEFECTS = r"""## Defects found, with their analysis
+DEFECTS = r"""## Limits of the paper's plain MPS
 
-These are the solver's, not the suite's; each has a reproduction (2D, seconds) and a suggested
-fix for the owners of the files named. Run from the repository root with
-`OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1`.
+The two breakdowns above are `mps.scheme: paper`'s; the default numerics complete both cases.
 
-### 1. A closed box full of water blows up under the paper's MPS (`closed_box_paper`)
-
-    mpirun -n 1 build/tsunagi input/stability/closed_box.yaml --output /tmp/closed --set mps.scheme=paper
-
-Without a free surface no particle has the Dirichlet value P = 0: the PPE fixes the pressure's
-gradient, and its constant mode only through the pseudo-compressibility diagonal ρα/dt² (= 1 at
-dt = 1 ms, against Laplacian diagonals of about 3e4), which makes the mean pressure
-(γ/α)·⟨(n* − n0)/n0⟩ = 5e7 Pa times the mean number-density error. The scene therefore fixes the
-level with `fluid.pressure_reference` ([numerics.md](numerics.md#water-without-a-free-surface)).
-**Under the default numerics** the box runs its 5 s with the pressure hydrostatic about that level
-(four probes within 0.6 % over 1–5 s, `validation.closed_box_hydrostatic`).
-
-**Under the paper's MPS** it breaks down at t = 1.06 s with the level fixed; without the key (a
-copy of the scene without `pressure_reference`) at 0.63 s. Measured in the particle files of the
-run without the key: the hydrostatic part (ρgH = 2.9 kPa from bottom to top) is right, but the
-level drifts (the top fifth of the box negative and clamped to 0 at 0.2 s, a mean of 9 kPa at
-0.4 s, 34 kPa at 0.55 s). Meanwhile fluid particles collect in the row under the lid (40 → 44
-particles in the top row, its number density 11 % above n0 at 0.55 s), the centre of mass rises
-and the kinetic energy grows exponentially (0.003 J at 0.2 s, 0.05 J at 0.4 s, 0.23 J at 0.55 s:
-an e-folding time of about 0.1 s) with the largest speeds at the top corners, until a particle is
-shot through the lid near its corner (velocity check, exit 5, last good output kept). Measured,
-to narrow it down (without the key): without gravity the box stays exactly at rest; a PPE
-tolerance of 1e-12, dt = 0.5 ms, or no clamping of negative pressures all blow up at 0.59–0.62 s;
-a stronger number-density source (γ = 0.2) earlier, at 0.43 s; α = 1e-7 (100 times softer)
-completes 1 s with 0.2 m/s spurious velocities and an 11 kPa level. The corrected gradient alone
-(`--set mps.scheme=paper --set mps.gradient_correction=true`) or shifting alone completes; the
-extrapolated surface or collisions from 0.9 l0 alone do not.
-
-*Suggested fix* (untested; `src/physics/mps.cpp`): the accumulation under the lid is where the
-instability grows; the plain gradient's wall-side stencil is the suspect. The default numerics
-(corrected gradient, shifting) do not show it.
-
-### 2. `time.courant: 1.0` breaks down under the paper's MPS (`courant_limit_paper`)
-
-    mpirun -n 1 build/tsunagi input/stability/courant_limit.yaml --output /tmp/c1 --set mps.scheme=paper
-
-Under the default numerics the same run completes with its invariants kept (`courant_limit`); so
-does the paper's MPS with only the extrapolated surface pressure or only collisions from 0.9 l0
-added, and the default without any one of its four keys. What follows is the paper's plain MPS.
-
-The velocity limit solves (u + g dt) dt = C l0 for dt. With C = 1 a particle may move a whole
-spacing in one step. Without the acceleration limit dt <= 0.1 sqrt(l0/g) the bottom layer lands
-on the floor's wall particles in step 1 (the weight re/r - 1 diverges, a particle reached
-3e61 m/s); with it, later, as the column falls at 2 m/s, steps of one spacing still let particles
-pile into each other and the wall faster than the pressure answers,
-and the run breaks down (exit 5, `velocity_blowup`, message with particle, place and time). The
-default C = 0.2 completes. Under `mps.scheme: paper` keep `time.courant` at or below about 0.25.
-
-### 3. The Courant limit does not see the step's own pressure kick (`dt_beyond_limit_still`)
-
-With `dt_max` far beyond the limit and the fluid at rest, the velocity limit alone allows
-dt = sqrt(C l0/g) = 14 ms: the still water falls 0.2 l0 onto the floor in one step, the PPE
-answers with a pressure that moves particles 2.6 l0, the energy jumps to 2.5 E0 and 80
-particles are thrown out of the domain. So `chooseTimeStep()` also applies the acceleration
-limit dt <= 0.1 sqrt(l0 / g) (`time.acceleration_number`, docs/numerics.md), 3.2 ms at
-l0 = 0.01 m; the case completes with the energy bounded.
-
-### 4. Spray aimed between two wall particles (`box_drop`)
-
-A splash particle flying at a wall midway between two wall particles l0 apart is never closer
-than 0.5 l0 to either, so a collision distance of 0.5 l0 never acts and the particle crosses the
-wall layer. Fluid-wall (and fluid-body) pairs therefore collide below 0.75 l0
-(`mps.wall_collision_distance`); the checker's `wall_leak` test passes.
-
-### 5. Energy in still water
-
-- **Energy in still water creeps up**: in the hydrostatic tank the total energy departs from E0
-  by 0.19 % in 0.5 s under the default numerics; under `mps.scheme: paper` it rises by 0.36 % of
-  E0 in 0.5 s and 1.9 % in 1 s (the column's volume grows with the particle disorder the spurious
-  wall velocities bring: mean |n − n0|/n0 1.2 % at 0.5 s); the bounds above allow for it.
+- **A closed box** (`closed_box_paper`): without a free surface the PPE fixes only the pressure's
+  gradient, and the scene fixes its level with `fluid.pressure_reference`
+  ([numerics.md](numerics.md#water-without-a-free-surface)). Under the paper's operators fluid
+  particles collect in the row under the lid (number density 11 % above n0), the kinetic energy
+  grows with an e-folding time of about 0.1 s, largest at the top corners, and a particle is shot
+  through the lid at a corner: with the level fixed or not, at a PPE tolerance of 1e-12, at
+  dt = 0.5 ms and without the clamping of negative pressures alike. Without gravity the box stays
+  at rest. The corrected gradient alone, or shifting alone, completes the run.
+- **`time.courant: 1`** (`courant_limit_paper`): steps in which a particle moves a whole spacing
+  let the falling column's particles pile into each other and the wall faster than the pressure
+  answers. The extrapolated surface pressure alone, or collisions from 0.9 l0 alone, completes the
+  run. Under `mps.scheme: paper` keep `time.courant` at or below 0.25.
+- **Energy in still water**: in the hydrostatic tank the total energy departs from E0 by 0.19 %
+  in 0.5 s under the default numerics, and by 0.36 % in 0.5 s and 1.9 % in 1 s under the paper's
+  (the column's volume grows with the particle disorder: mean |n − n0|/n0 1.2 % at 0.5 s); the
+  energy bound above allows for it.
 """
 
 if __name__ == "__main__":
