@@ -1,7 +1,7 @@
 # The default scene (./scripts/run.sh with no argument): a 3D dam break that hits a floating
 # box. A water column 0.2 m long, 0.3 m high and as wide as the tank (0.2 m) collapses onto a
 # 3 cm layer of still water on which a 8 cm box of density 400 kg/m^3 floats; the surge picks
-# the box up and throws it against the far wall. About 25,000 particles, l0 = 1 cm; a few
+# the box up and throws it against the far wall. 47,940 particles, l0 = 1 cm; a few
 # minutes on 2 ranks. Open out/default/particles.xmf in ParaView; bodies.csv has the box's
 # trajectory and the load the water puts on it.
 title: dam break with a floating box (3D)

@@ -226,7 +226,7 @@ struct ContactSpec {
   double friction = 0.5;     // Coulomb mu >= 0
   double overlap = 0.001;    // allowed overlap of a body resting under its weight, / l0
   double stiffness = 0;      // k_n, N/m (2D: N/m per m); 0: from `overlap`
-  int substeps = 0;          // body sub-steps per fluid step; 0: automatic (T / 20)
+  int substeps = 0;          // body sub-steps per fluid step; 0: automatic (T / 100)
   std::string wallMaterial;  // material of tanks, solids and paddles ("" none)
   std::vector<ContactPairSpec> pairs;
 };
