@@ -13,7 +13,7 @@
 # l0 = d/20 here; the ladder and the results: docs/validation.md, "Run-up on a plane beach".
 title: solitary wave run-up on a 1:19.85 beach (d = 0.2 m, H/d = 0.3)
 dimension: 2
-spacing: 0.0133333333333
+spacing: 0.01
 time: {end: 10.0, dt_max: 1.0e-3, output_interval: 0.5, probe_interval: 0.01}
 fluid: {density: 1000, viscosity: 1.0e-6}
 gravity: [0, -9.81]
