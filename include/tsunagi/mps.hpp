@@ -160,8 +160,19 @@ namespace tsunagi {
 /// sum sees only the pressure's variation over the body; a body with a particle on a free
 /// surface has L = 0 (its wetted surface is open), eq. 15 unchanged.
 /// Between two bodies the pair uses the smaller of their levels, so the two forces stay opposite.
+///
+/// `faceCorrection` (mps.body_face_correction; body particles only): the pair sum counts where
+/// the other phase's particles happen to be, so a fluid compressed against a face by 3 % adds
+/// some 5 % to its load and a gap takes it away, and a long time step leaves more compression.
+/// The sum is divided by f_i = (sum_j r_ij w / r^2) . s_i / |s_i|^2 over the pairs it counts,
+/// s_i = -sum_{j in the body} r_ij w / r^2 the share the lattice would give (a body keeps its
+/// lattice; over a complete lattice the sum is zero). f = 1 on the lattice; the division is
+/// applied for 0.8 <= f <= 1.2 (clamped above), blends back to 1 over 0.5 < f < 0.8 (a partly
+/// wet particle keeps eq. 15's share), and not at all for particles without a face of their
+/// own (|s_i| below a tenth of a flat face's) or with f <= 0.5.
 Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
-                              std::size_t i, double cn, std::span<const double> bodyLevel = {});
+                              std::size_t i, double cn, std::span<const double> bodyLevel = {},
+                              bool faceCorrection = false);
 
 /// Paper eq. 14, the velocity change of the pressure correction: F_i = m_i du_i / dt with
 /// du_i = -(dt / rho_i) <grad P>_i, i.e. F_i = -V <grad P>_i.

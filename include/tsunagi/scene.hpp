@@ -88,6 +88,7 @@ struct MpsSpec {
   Coupling coupling = Coupling::Pressure;
   double cn = 1.0;                 // PND coefficient of eq. 15 (docs/numerics.md)
   bool bodyPressureLevel = true;   // eq. 15 with each body's smallest pressure removed (paper: off)
+  bool bodyFaceCorrection = false; // eq. 15 divided by the other phase's density at each face (opt-in)
   bool collision = true;           // particle collision model for too-close pairs
   double collisionDistance = 0.9;  // fluid pairs closer than this * l0 are pushed apart (paper: 0.5)
   double wallCollisionDistance = 0.75;  // fluid-wall/body pairs: a particle between two wall

@@ -513,7 +513,8 @@ void Simulation::bodyForces() {
     if (p_.kind[i] != Kind::Rigid) continue;
     const int b = p_.group[i];
     const Vec3 f = pressureCoupling
-                       ? pressureInteractionForce(p_, domain_->neighbours(), c_, i, scene_.mps.cn, bodyLevel_)
+                       ? pressureInteractionForce(p_, domain_->neighbours(), c_, i, scene_.mps.cn, bodyLevel_,
+                                                  scene_.mps.bodyFaceCorrection)
                        : velocityChangeForce(p_, domain_->neighbours(), c_, i);
     const Vec3 arm = toVec3(rot[b] * toEigen(p_.offset[i]));
     const Vec3 tau = cross(arm, f);

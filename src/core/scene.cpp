@@ -396,6 +396,7 @@ SceneSpec parseScene(const Config& c) {
     else m.fail("coupling", "must be 'pressure' (paper eq. 15) or 'velocity' (eq. 14); got '" + coupling + "'");
     p.cn = positive(m, "cn", m.get<double>("cn", p.cn));
     p.bodyPressureLevel = m.get<bool>("body_pressure_level", p.bodyPressureLevel);
+    p.bodyFaceCorrection = m.get<bool>("body_face_correction", p.bodyFaceCorrection);
     p.collision = m.get<bool>("collision", p.collision);
     p.collisionDistance = positive(m, "collision_distance", m.get<double>("collision_distance", p.collisionDistance));
     if (p.collisionDistance >= 1.0) m.fail("collision_distance", "must be below 1 (a fraction of l0)");

@@ -337,11 +337,12 @@ double shiftParticles(Particles& p, const NeighbourList& nl, const MpsConstants&
 namespace tsunagi {
 
 Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c,
-                              std::size_t i, double cn, std::span<const double> bodyLevel) {
+                              std::size_t i, double cn, std::span<const double> bodyLevel, bool faceCorrection) {
   const double re2 = c.re * c.re;
   const bool levels = !bodyLevel.empty() && p.kind[i] == Kind::Rigid;
   const double ownLevel = levels ? bodyLevel[p.group[i]] : 0.0;
-  Vec3 sum;
+  const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
+  Vec3 sum, present;  // present: the same sum without the pressures, the face's geometry
   for (const std::uint32_t j : nl.of(i)) {
     if (!hasPressure(p.kind[j])) continue;
     if (p.kind[i] == Kind::Rigid && p.kind[j] == Kind::Rigid && p.group[j] == p.group[i]) continue;  // same body
@@ -351,9 +352,31 @@ Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const
     if (r2 >= re2) continue;
     const double level = levels && p.kind[j] == Kind::Rigid ? std::min(ownLevel, bodyLevel[p.group[j]]) : ownLevel;
     sum += rij * ((p.pressure[i] + p.pressure[j] - 2.0 * level) * weight(std::sqrt(r2), c.re) / r2);
+    present += rij * (weight(std::sqrt(r2), c.re) / r2);
   }
-  const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
-  return sum * (-volume * c.dim / (cn * c.n0));
+  double correction = 1.0;
+  if (faceCorrection && p.kind[i] == Kind::Rigid) {
+    // The face's lattice share from the body's own particles, which keep their lattice: over a
+    // complete lattice sum_j r_ij w / r^2 = 0, so the other phase's ideal share is minus the
+    // body's own, s_i = -sum_{j in body} r_ij w / r^2 (zero inside the body).
+    Vec3 ideal;
+    for (const std::uint32_t j : nl.of(i)) {
+      if (p.kind[j] != Kind::Rigid || p.group[j] != p.group[i]) continue;
+      const Vec3 rij = p.position[j] - p.position[i];
+      const double r2 = norm2(rij);
+      if (r2 >= re2 || !(r2 > 0)) continue;
+      ideal -= rij * (weight(std::sqrt(r2), c.re) / r2);
+    }
+    const double idealNorm = norm(ideal);
+    // A particle of a flat face holds 1.61 / l0 (2D), 2.38 / l0 (3D); a tenth of that is
+    // a particle one row further in, whose few far neighbours say nothing about the density.
+    if (idealNorm > 0.1 * c.dim / c.l0) {
+      const double f = dot(present, ideal) / (idealNorm * idealNorm);  // 1 on the lattice
+      if (f >= 0.8) correction = 1.0 / std::min(f, 1.2);
+      else if (f > 0.5) correction = 1.0 + 0.25 * (f - 0.5) / 0.3;  // partly wet: back to eq. 15
+    }
+  }
+  return sum * (-volume * c.dim * correction / (cn * c.n0));
 }
 
 Vec3 velocityChangeForce(const Particles& p, const NeighbourList& nl, const MpsConstants& c, std::size_t i) {

@@ -708,6 +708,28 @@ TEST(Collide, WallActsAsInfiniteMass) {
 
 class InteractionForce : public ::testing::TestWithParam<int> {};
 
+// Body half-space z < 0 (Rigid, group 0) under fluid z > 0 on an nx x ny x 8 lattice, uniform
+// P everywhere; the fluid's layers `squeeze` l0 apart from squeeze l0 / 2 above the face.
+// `column`: the body particles under the middle of the face, deepest first.
+Particles halfSpaceBody(int d, int nx, double l0, double P, double squeeze, std::vector<std::size_t>& column) {
+  const int ny = d == 3 ? nx : 1, nz = 8;  // z layers k = -4..3
+  Particles p;
+  std::int64_t id = 0;
+  column.clear();
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = -nz / 2; k < nz / 2; ++k) {
+        const bool body = k < 0;
+        const double z = body ? (k + 0.5) * l0 : (k + 0.5) * l0 * squeeze;
+        const std::size_t at = p.append(id++, body ? Kind::Rigid : Kind::Fluid, body ? 0 : -1,
+                                        Vec3{(i + 0.5) * l0, d == 3 ? (j + 0.5) * l0 : 0.0, z}, Vec3{});
+        p.pressure[at] = P;
+        if (body && i == nx / 2 && (d == 2 || j == ny / 2)) column.push_back(at);
+      }
+  p.numOwned = p.size();
+  return p;
+}
+
 TEST_P(InteractionForce, UniformPressureOnFlatFaceGivesP) {
   // Body half-space z < 0 (Rigid, group 0) under fluid z > 0, uniform P everywhere. For one
   // column of body particles, sum_i F_i = -V d/(Cn n0) 2P sum_{s_z > 0} s_z (s_z l0) w / r^2
@@ -716,20 +738,8 @@ TEST_P(InteractionForce, UniformPressureOnFlatFaceGivesP) {
   // Exact on the lattice; 1e-10 relative is rounding.
   const int d = GetParam();
   const double l0 = 0.01, P = 1234.5;
-  const int nx = 7, ny = d == 3 ? 7 : 1, nz = 8;  // z layers k = -4..3
-  Particles p;
-  std::int64_t id = 0;
   std::vector<std::size_t> column;
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j)
-      for (int k = -nz / 2; k < nz / 2; ++k) {
-        const Vec3 x{(i + 0.5) * l0, d == 3 ? (j + 0.5) * l0 : 0.0, (k + 0.5) * l0};
-        const bool body = k < 0;
-        const std::size_t at = p.append(id++, body ? Kind::Rigid : Kind::Fluid, body ? 0 : -1, x, Vec3{});
-        p.pressure[at] = P;
-        if (body && i == nx / 2 && (d == 2 || j == ny / 2)) column.push_back(at);
-      }
-  p.numOwned = p.size();
+  Particles p = halfSpaceBody(d, 7, l0, P, 1.0, column);
   ASSERT_EQ(column.size(), 4u);
   const MpsConstants c = latticeConstants(d, l0, kReRatio);
   NeighbourList nl;
@@ -757,6 +767,83 @@ TEST_P(InteractionForce, UniformPressureOnFlatFaceGivesP) {
   Vec3 F0;
   for (std::size_t i : column) F0 += pressureInteractionForce(p, nl, c, i, 1.0);
   EXPECT_EQ(norm(F0), 0.0);
+}
+
+TEST_P(InteractionForce, FaceCorrectionReadsThePressureNotTheFluidsSpacing) {
+  // The same half-space body under uniform P, the fluid compressed along z by 3 % (its layers
+  // 0.97 l0 apart from 0.97 l0 / 2 above the face), as a long time step leaves it next to a
+  // body. The pair sum counts the closer neighbours and reads more than P (+4.7 % in 2D,
+  // +4.0 % in 3D here); divided by the face's density (mps.body_face_correction) it reads P on
+  // the face area to within the share of the column's second row, whose few far neighbours are
+  // left uncorrected (+0.26 % in 2D, +0.17 % in 3D; asserted to 0.5 %). On the lattice both
+  // read P exactly.
+  const int d = GetParam();
+  const double l0 = 0.01, P = 1234.5;
+  for (const double squeeze : {1.0, 0.97}) {
+    std::vector<std::size_t> column;
+    Particles p = halfSpaceBody(d, 9, l0, P, squeeze, column);
+    const MpsConstants c = latticeConstants(d, l0, kReRatio);
+    NeighbourList nl;
+    nl.build(p, c.re + 0.3 * l0, d);
+    const double area = d == 3 ? l0 * l0 : l0;
+    Vec3 pairs, corrected;
+    for (std::size_t i : column) {
+      pairs += pressureInteractionForce(p, nl, c, i, 1.0);
+      corrected += pressureInteractionForce(p, nl, c, i, 1.0, {}, true);
+    }
+    EXPECT_NEAR(corrected.x / area, 0.0, 1e-10 * P);
+    EXPECT_NEAR(corrected.y / area, 0.0, 1e-10 * P);
+    if (squeeze == 1.0) {
+      EXPECT_NEAR(pairs.z / area, -P, 1e-10 * P);
+      EXPECT_NEAR(corrected.z / area, -P, 1e-10 * P);
+    } else {
+      EXPECT_LT(pairs.z / area, -1.035 * P) << "the pair sum reads the compression";
+      EXPECT_NEAR(corrected.z / area, -P, 5e-3 * P);
+    }
+  }
+}
+
+TEST_P(InteractionForce, FaceCorrectionIsOneOnTheLattice) {
+  // A body of irregular outline (a staircase) in fluid on the lattice under a hydrostatic
+  // pressure: every face particle, flat, convex or concave corner, holds its lattice share, so
+  // the corrected load equals eq. 15's particle by particle, to rounding. With the fluid
+  // disordered (each coordinate moved by up to 0.15 l0) the two differ.
+  const int d = GetParam();
+  const double l0 = 0.01;
+  const int n = 12, ny = d == 3 ? 8 : 1;
+  for (const double amplitude : {0.0, 0.3 * l0}) {
+    Particles p;
+    std::int64_t id = 0;
+    std::uint64_t state = 12345;
+    auto jitter = [&] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5) * amplitude;
+    };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < ny; ++j)
+        for (int k = 0; k < n; ++k) {
+          const bool body = i >= 3 && i < 9 && k >= 3 && k < 3 + (i - 1) && (d == 2 || (j >= 2 && j < 6));
+          Vec3 x{(i + 0.5) * l0, d == 3 ? (j + 0.5) * l0 : 0.0, (k + 0.5) * l0};
+          if (!body) x += Vec3{jitter(), d == 3 ? jitter() : 0.0, jitter()};
+          const std::size_t at = p.append(id++, body ? Kind::Rigid : Kind::Fluid, body ? 0 : -1, x, Vec3{});
+          p.pressure[at] = 1000.0 * 9.81 * (n * l0 - x.z);
+        }
+    p.numOwned = p.size();
+    const MpsConstants c = latticeConstants(d, l0, kReRatio);
+    NeighbourList nl;
+    nl.build(p, c.re + 0.3 * l0, d);
+    double largest = 0, apart = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != Kind::Rigid) continue;
+      const Vec3 pairs = pressureInteractionForce(p, nl, c, i, 1.0);
+      const Vec3 corrected = pressureInteractionForce(p, nl, c, i, 1.0, {}, true);
+      largest = std::max(largest, norm(pairs));
+      apart = std::max(apart, norm(corrected - pairs));
+    }
+    ASSERT_GT(largest, 0.0);
+    if (amplitude == 0.0) EXPECT_LT(apart, 1e-12 * largest);
+    else EXPECT_GT(apart, 1e-3 * largest);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Dim, InteractionForce, ::testing::Values(2, 3),
