@@ -123,10 +123,19 @@ set_tests_properties(validation.paraview_body_outlines PROPERTIES LABELS "valida
 # up and the force drifts by 10 % in a second, which the steadiness check (0.1 s means within
 # 3 %) fails. Mean over 0.3-1.3 s within 1 %: measured -0.28 % on 2 ranks, 0.1 s means within
 # 0.8 %. Known weakness (docs/validation_3d.md, "The repaired test, and the still-water force's
-# dependence on the time step"): the same body reads +4.6 % at dt 2e-3 s and -2.1 % at 5e-4 s.
+# dependence on the time step"): the same body reads +4.6 % at dt 2e-3 s and -2.1 % at 5e-4 s
+# (validation.buoyancy_step_convergence below: the option that removes it).
 tsunagi_validation(buoyancy_fixed_body_2d 2 --scene ${IN}/buoyancy_2d.yaml --out ${OUT}/buoyancy
   --set spacing=0.005 --set time.end=1.3
   -- ${V}/check_buoyancy.py {out} --still-level 0.15 --steady 0.03)
+
+# The same body's force converges with the time step under mps.body_face_correction (issue #31,
+# item 5): three runs of 3.3 s at dt 2e-3 / 1e-3 / 5e-4 s, means within 1 % of the buoyancy of
+# each other (measured 0.29 points; 6.9 without the option) and each within 2 % (the face's
+# first-order spatial error; measured +0.8 to +1.1 %). About 3 min on one core.
+add_test(NAME validation.buoyancy_step_convergence COMMAND ${PY} ${V}/check_buoyancy_steps.py ${OUT}/buoyancy_steps)
+set_tests_properties(validation.buoyancy_step_convergence PROPERTIES LABELS validation PROCESSORS 1
+                     ENVIRONMENT "${TSUNAGI_TEST_ENV}" TIMEOUT 900)
 
 # 3D: hydrostatic tank, dam break in a thin periodic slab, the paper's floating body (coarse).
 tsunagi_validation(hydrostatic_3d 2 --scene ${IN}/hydrostatic_3d.yaml --out ${OUT}/hydrostatic_3d

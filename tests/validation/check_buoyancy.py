@@ -19,8 +19,6 @@ import argparse
 import os
 import sys
 
-import numpy as np
-
 sys.path.insert(0, os.path.dirname(__file__))
 import tsunagi_results as tr
 
@@ -33,25 +31,11 @@ ap.add_argument("--steady", type=float, default=0.03)
 ap.add_argument("--rho", type=float, default=1000.0)
 ap.add_argument("--g", type=float, default=9.81)
 args = ap.parse_args()
-s = tr.summary(args.outdir)
-l0, dim = s["spacing_m"], s["dimension"]
-p = tr.load_particles(tr.particle_files(args.outdir)[0][1], ("position", "kind"))
-body = p["position"][p["kind"] == 3]
-axes = [0, 2] if dim == 2 else [0, 1, 2]
-ext = {k: (body[:, k].min() - 0.5 * l0, body[:, k].max() + 0.5 * l0) for k in axes}
-plan = np.prod([ext[k][1] - ext[k][0] for k in axes[:-1]])
-submerged = max(0.0, min(args.still_level, ext[2][1]) - ext[2][0])
-theory = args.rho * args.g * plan * submerged
-b = tr.read_csv(os.path.join(args.outdir, "bodies.csv"))
-late = b["time"] >= args.start
-fz, fx = float(np.mean(b["fz"][late])), float(np.mean(b["fx"][late]))
+r = tr.held_body_force(args.outdir, args.still_level, args.start, args.rho, args.g)
+plan, submerged, theory, fz, fx, means = (r[k] for k in ("plan", "submerged", "theory", "fz", "fx", "means"))
 err = (fz - theory) / theory
 print(f"body plan {plan:.4g}, submerged depth {submerged:.4f} m: rho g V_sub = {theory:.3f} N; "
       f"simulated F_z = {fz:.3f} N ({100 * err:+.2f} %), F_x = {fx:.3f} N")
-t, f = b["time"][late], b["fz"][late]
-edges = np.arange(args.start, t[-1] + 1e-9, 0.1) if t.size else np.array([])
-windows = [(t >= a) & (t < a + 0.1) for a in edges[:-1]]
-means = [float(np.mean(f[w])) for w in windows if w.any()]
 drift = max((abs(m - fz) for m in means), default=float("nan"))
 print(f"0.1 s means of F_z from t = {args.start} s: " + " ".join(f"{m:.1f}" for m in means) +
       f" N; largest departure from the mean {drift:.2f} N ({100 * drift / theory:.2f} % of the buoyancy)")
@@ -59,5 +43,5 @@ ok = tr.check(abs(err) <= args.tolerance, f"vertical force within {args.toleranc
 ok &= tr.check(len(means) >= 5 and drift <= args.steady * theory,
                f"the force is steady: five or more 0.1 s means, each within {args.steady:.0%} of the buoyancy from their mean")
 ok &= tr.check(abs(fx) <= 0.01 * theory, "no net horizontal force")
-ok &= tr.check(s["status"] == "completed", "run completed")
+ok &= tr.check(r["status"] == "completed", "run completed")
 sys.exit(0 if ok else 1)

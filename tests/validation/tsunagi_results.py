@@ -95,6 +95,28 @@ def parse_probes(spec):
     return out
 
 
+def held_body_force(outdir, still_level, start=0.3, rho=1000.0, g=9.81):
+    """A fixed body in still water (check_buoyancy.py): rho g V_sub from the body's particles
+    (each fills an l0 cell) below `still_level`, the mean F_z and F_x from bodies.csv over
+    t >= start, and the 0.1 s means of F_z. Returns a dict of those."""
+    s = summary(outdir)
+    l0, dim = s["spacing_m"], s["dimension"]
+    p = load_particles(particle_files(outdir)[0][1], ("position", "kind"))
+    body = p["position"][p["kind"] == 3]
+    axes = [0, 2] if dim == 2 else [0, 1, 2]
+    ext = {k: (body[:, k].min() - 0.5 * l0, body[:, k].max() + 0.5 * l0) for k in axes}
+    plan = float(np.prod([ext[k][1] - ext[k][0] for k in axes[:-1]]))
+    submerged = max(0.0, min(still_level, ext[2][1]) - ext[2][0])
+    b = read_csv(os.path.join(outdir, "bodies.csv"))
+    late = b["time"] >= start
+    t, f = b["time"][late], b["fz"][late]
+    edges = np.arange(start, t[-1] + 1e-9, 0.1) if t.size else np.array([])
+    windows = [(t >= a) & (t < a + 0.1) for a in edges[:-1]]
+    return {"plan": plan, "submerged": submerged, "theory": rho * g * plan * submerged,
+            "fz": float(np.mean(f)), "fx": float(np.mean(b["fx"][late])),
+            "means": [float(np.mean(f[w])) for w in windows if w.any()], "status": s["status"]}
+
+
 def hydrostatic(outdir, depth, probes, start=0.3, tolerance=0.03, rho=1000.0, g=9.81, gauge="level"):
     """Time-averaged probe pressures against rho g (H - z); error = max |relative error|."""
     if isinstance(probes, str):

@@ -29,4 +29,60 @@ wave_makers:
 probes:
   - {name: runup, type: runup, still_level: 0.2, from: 3.0}
   - {name: gauge_toe, type: wave_gauge, x: 1.74, still_level: 0.2, width: 0.05}   # L/2 before the toe
+  # The laboratory's free-surface profiles (docs/data/runup/synolakis1987_profiles_Hd0.3.csv) are
+  # eta(x) at t* = 15, 20, 25, 30: gauges every d/2 from x/d = -7 (on the beach) to 19 offshore,
+  # x/d from the still shoreline, each on the bed beneath it (on dry beach a gauge reads the bed).
+  - {name: eta_-7.0, type: wave_gauge, x: 8.3700, bed: 0.27053, still_level: 0.2, width: 0.02}
+  - {name: eta_-6.5, type: wave_gauge, x: 8.2700, bed: 0.26549, still_level: 0.2, width: 0.02}
+  - {name: eta_-6.0, type: wave_gauge, x: 8.1700, bed: 0.26045, still_level: 0.2, width: 0.02}
+  - {name: eta_-5.5, type: wave_gauge, x: 8.0700, bed: 0.25542, still_level: 0.2, width: 0.02}
+  - {name: eta_-5.0, type: wave_gauge, x: 7.9700, bed: 0.25038, still_level: 0.2, width: 0.02}
+  - {name: eta_-4.5, type: wave_gauge, x: 7.8700, bed: 0.24534, still_level: 0.2, width: 0.02}
+  - {name: eta_-4.0, type: wave_gauge, x: 7.7700, bed: 0.24030, still_level: 0.2, width: 0.02}
+  - {name: eta_-3.5, type: wave_gauge, x: 7.6700, bed: 0.23526, still_level: 0.2, width: 0.02}
+  - {name: eta_-3.0, type: wave_gauge, x: 7.5700, bed: 0.23023, still_level: 0.2, width: 0.02}
+  - {name: eta_-2.5, type: wave_gauge, x: 7.4700, bed: 0.22519, still_level: 0.2, width: 0.02}
+  - {name: eta_-2.0, type: wave_gauge, x: 7.3700, bed: 0.22015, still_level: 0.2, width: 0.02}
+  - {name: eta_-1.5, type: wave_gauge, x: 7.2700, bed: 0.21511, still_level: 0.2, width: 0.02}
+  - {name: eta_-1.0, type: wave_gauge, x: 7.1700, bed: 0.21008, still_level: 0.2, width: 0.02}
+  - {name: eta_-0.5, type: wave_gauge, x: 7.0700, bed: 0.20504, still_level: 0.2, width: 0.02}
+  - {name: eta_+0.0, type: wave_gauge, x: 6.9700, bed: 0.20000, still_level: 0.2, width: 0.02}
+  - {name: eta_+0.5, type: wave_gauge, x: 6.8700, bed: 0.19496, still_level: 0.2, width: 0.02}
+  - {name: eta_+1.0, type: wave_gauge, x: 6.7700, bed: 0.18992, still_level: 0.2, width: 0.02}
+  - {name: eta_+1.5, type: wave_gauge, x: 6.6700, bed: 0.18489, still_level: 0.2, width: 0.02}
+  - {name: eta_+2.0, type: wave_gauge, x: 6.5700, bed: 0.17985, still_level: 0.2, width: 0.02}
+  - {name: eta_+2.5, type: wave_gauge, x: 6.4700, bed: 0.17481, still_level: 0.2, width: 0.02}
+  - {name: eta_+3.0, type: wave_gauge, x: 6.3700, bed: 0.16977, still_level: 0.2, width: 0.02}
+  - {name: eta_+3.5, type: wave_gauge, x: 6.2700, bed: 0.16474, still_level: 0.2, width: 0.02}
+  - {name: eta_+4.0, type: wave_gauge, x: 6.1700, bed: 0.15970, still_level: 0.2, width: 0.02}
+  - {name: eta_+4.5, type: wave_gauge, x: 6.0700, bed: 0.15466, still_level: 0.2, width: 0.02}
+  - {name: eta_+5.0, type: wave_gauge, x: 5.9700, bed: 0.14962, still_level: 0.2, width: 0.02}
+  - {name: eta_+5.5, type: wave_gauge, x: 5.8700, bed: 0.14458, still_level: 0.2, width: 0.02}
+  - {name: eta_+6.0, type: wave_gauge, x: 5.7700, bed: 0.13955, still_level: 0.2, width: 0.02}
+  - {name: eta_+6.5, type: wave_gauge, x: 5.6700, bed: 0.13451, still_level: 0.2, width: 0.02}
+  - {name: eta_+7.0, type: wave_gauge, x: 5.5700, bed: 0.12947, still_level: 0.2, width: 0.02}
+  - {name: eta_+7.5, type: wave_gauge, x: 5.4700, bed: 0.12443, still_level: 0.2, width: 0.02}
+  - {name: eta_+8.0, type: wave_gauge, x: 5.3700, bed: 0.11940, still_level: 0.2, width: 0.02}
+  - {name: eta_+8.5, type: wave_gauge, x: 5.2700, bed: 0.11436, still_level: 0.2, width: 0.02}
+  - {name: eta_+9.0, type: wave_gauge, x: 5.1700, bed: 0.10932, still_level: 0.2, width: 0.02}
+  - {name: eta_+9.5, type: wave_gauge, x: 5.0700, bed: 0.10428, still_level: 0.2, width: 0.02}
+  - {name: eta_+10.0, type: wave_gauge, x: 4.9700, bed: 0.09924, still_level: 0.2, width: 0.02}
+  - {name: eta_+10.5, type: wave_gauge, x: 4.8700, bed: 0.09421, still_level: 0.2, width: 0.02}
+  - {name: eta_+11.0, type: wave_gauge, x: 4.7700, bed: 0.08917, still_level: 0.2, width: 0.02}
+  - {name: eta_+11.5, type: wave_gauge, x: 4.6700, bed: 0.08413, still_level: 0.2, width: 0.02}
+  - {name: eta_+12.0, type: wave_gauge, x: 4.5700, bed: 0.07909, still_level: 0.2, width: 0.02}
+  - {name: eta_+12.5, type: wave_gauge, x: 4.4700, bed: 0.07406, still_level: 0.2, width: 0.02}
+  - {name: eta_+13.0, type: wave_gauge, x: 4.3700, bed: 0.06902, still_level: 0.2, width: 0.02}
+  - {name: eta_+13.5, type: wave_gauge, x: 4.2700, bed: 0.06398, still_level: 0.2, width: 0.02}
+  - {name: eta_+14.0, type: wave_gauge, x: 4.1700, bed: 0.05894, still_level: 0.2, width: 0.02}
+  - {name: eta_+14.5, type: wave_gauge, x: 4.0700, bed: 0.05390, still_level: 0.2, width: 0.02}
+  - {name: eta_+15.0, type: wave_gauge, x: 3.9700, bed: 0.04887, still_level: 0.2, width: 0.02}
+  - {name: eta_+15.5, type: wave_gauge, x: 3.8700, bed: 0.04383, still_level: 0.2, width: 0.02}
+  - {name: eta_+16.0, type: wave_gauge, x: 3.7700, bed: 0.03879, still_level: 0.2, width: 0.02}
+  - {name: eta_+16.5, type: wave_gauge, x: 3.6700, bed: 0.03375, still_level: 0.2, width: 0.02}
+  - {name: eta_+17.0, type: wave_gauge, x: 3.5700, bed: 0.02872, still_level: 0.2, width: 0.02}
+  - {name: eta_+17.5, type: wave_gauge, x: 3.4700, bed: 0.02368, still_level: 0.2, width: 0.02}
+  - {name: eta_+18.0, type: wave_gauge, x: 3.3700, bed: 0.01864, still_level: 0.2, width: 0.02}
+  - {name: eta_+18.5, type: wave_gauge, x: 3.2700, bed: 0.01360, still_level: 0.2, width: 0.02}
+  - {name: eta_+19.0, type: wave_gauge, x: 3.1700, bed: 0.00856, still_level: 0.2, width: 0.02}
 output: {directory: out/runup_2d, particles: false}
