@@ -351,8 +351,9 @@ Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;
     const double level = levels && p.kind[j] == Kind::Rigid ? std::min(ownLevel, bodyLevel[p.group[j]]) : ownLevel;
-    sum += rij * ((p.pressure[i] + p.pressure[j] - 2.0 * level) * weight(std::sqrt(r2), c.re) / r2);
-    present += rij * (weight(std::sqrt(r2), c.re) / r2);
+    const double w = weight(std::sqrt(r2), c.re);
+    sum += rij * ((p.pressure[i] + p.pressure[j] - 2.0 * level) * w / r2);
+    if (faceCorrection) present += rij * (w / r2);
   }
   double correction = 1.0;
   if (faceCorrection && p.kind[i] == Kind::Rigid) {
