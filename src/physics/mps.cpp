@@ -342,32 +342,29 @@ Vec3 pressureInteractionForce(const Particles& p, const NeighbourList& nl, const
   const bool levels = !bodyLevel.empty() && p.kind[i] == Kind::Rigid;
   const double ownLevel = levels ? bodyLevel[p.group[i]] : 0.0;
   const double volume = c.dim == 2 ? c.l0 * c.l0 : c.l0 * c.l0 * c.l0;
-  Vec3 sum, present;  // present: the same sum without the pressures, the face's geometry
+  // present: the pair sum without the pressures (the face's geometry); ideal: the share the
+  // lattice gives the other phase, minus the body's own share, s_i = -sum_{j in body} r_ij w / r^2
+  // (a body keeps its lattice, and over a complete lattice sum_j r_ij w / r^2 = 0; zero inside).
+  Vec3 sum, present, ideal;
   for (const std::uint32_t j : nl.of(i)) {
     if (!hasPressure(p.kind[j])) continue;
-    if (p.kind[i] == Kind::Rigid && p.kind[j] == Kind::Rigid && p.group[j] == p.group[i]) continue;  // same body
+    const bool sameBody = p.kind[i] == Kind::Rigid && p.kind[j] == Kind::Rigid && p.group[j] == p.group[i];
+    if (sameBody && !faceCorrection) continue;                           // internal pairs cancel
     if (p.kind[i] == Kind::Wall && p.kind[j] == Kind::Wall) continue;    // a paddle feels the fluid only
     const Vec3 rij = p.position[j] - p.position[i];
     const double r2 = norm2(rij);
     if (r2 >= re2) continue;
-    const double level = levels && p.kind[j] == Kind::Rigid ? std::min(ownLevel, bodyLevel[p.group[j]]) : ownLevel;
     const double w = weight(std::sqrt(r2), c.re);
+    if (sameBody) {
+      if (r2 > 0) ideal -= rij * (w / r2);
+      continue;
+    }
+    const double level = levels && p.kind[j] == Kind::Rigid ? std::min(ownLevel, bodyLevel[p.group[j]]) : ownLevel;
     sum += rij * ((p.pressure[i] + p.pressure[j] - 2.0 * level) * w / r2);
     if (faceCorrection) present += rij * (w / r2);
   }
   double correction = 1.0;
   if (faceCorrection && p.kind[i] == Kind::Rigid) {
-    // The face's lattice share from the body's own particles, which keep their lattice: over a
-    // complete lattice sum_j r_ij w / r^2 = 0, so the other phase's ideal share is minus the
-    // body's own, s_i = -sum_{j in body} r_ij w / r^2 (zero inside the body).
-    Vec3 ideal;
-    for (const std::uint32_t j : nl.of(i)) {
-      if (p.kind[j] != Kind::Rigid || p.group[j] != p.group[i]) continue;
-      const Vec3 rij = p.position[j] - p.position[i];
-      const double r2 = norm2(rij);
-      if (r2 >= re2 || !(r2 > 0)) continue;
-      ideal -= rij * (weight(std::sqrt(r2), c.re) / r2);
-    }
     const double idealNorm = norm(ideal);
     // A particle of a flat face holds 1.61 / l0 (2D), 2.38 / l0 (3D); a tenth of that is
     // a particle one row further in, whose few far neighbours say nothing about the density.
