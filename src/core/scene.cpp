@@ -421,6 +421,27 @@ SceneSpec parseScene(const Config& c) {
     p.repartitionImbalance = m.get<double>("repartition_imbalance", p.repartitionImbalance);
     if (p.repartitionImbalance <= 1.0) m.fail("repartition_imbalance", "must exceed 1");
   }
+  {
+    // Courant numbers measured on the dam break (docs/numerics.md, "Time step"; docs/stability.md,
+    // "Large Courant numbers"): under the default numerics up to 0.3 the wall's impact pressure
+    // stays as close to the C = 0.05 run as at 0.2; at 0.4-0.5 it comes 12-85 ms early at
+    // l0 = a/40-a/50; from 0.6 the run breaks down at those spacings. The plain gradient breaks
+    // down at 1 at l0 = 0.01 m.
+    const bool corrected = s.mps.gradientCorrection;
+    const double accurate = corrected ? 0.3 : 0.25, stable = corrected ? 0.5 : 0.25;
+    if (s.time.courant > accurate) {
+      std::ostringstream w;
+      w << c.child("time").where("courant") << ": time.courant = " << s.time.courant;
+      if (s.time.courant > stable)
+        w << " exceeds " << stable << ", the largest measured stable under "
+          << (corrected ? "the default numerics" : "the plain gradient") << ": fast flow may break down";
+      else
+        w << " exceeds " << accurate << ": fast flow runs ahead of itself (a dam break's impact on the far wall came"
+          << " 12-85 ms early at 0.4-0.5)";
+      w << " (docs/numerics.md, \"Time step\")";
+      s.warnings.push_back(w.str());
+    }
+  }
 
   if (c.has("domain")) {
     const Config d = c.child("domain");

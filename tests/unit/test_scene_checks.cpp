@@ -147,3 +147,35 @@ TEST(SceneChecks, LatticeIndicesThatWouldOverflowAreRefused) {
   tiny.spacing = 1e-300;
   EXPECT_GT(particleCountBound(tiny), 1e300);
 }
+
+// The Courant number's warnings (docs/numerics.md, "Time step"): none up to 0.3 under the
+// default numerics; above it one that names the key; above 0.5 (0.25 under the plain gradient)
+// one that says the run may break down.
+TEST(SceneChecks, LargeCourantNumbersAreWarned) {
+  auto courantScene = [](const std::string& courant, const std::string& mps = "") {
+    return "dimension: 2\nspacing: 0.01\ntime: {end: 0.1, courant: " + courant + "}\n" + mps +
+           "geometry:\n  - {type: tank,  min: [0, 0], max: [0.2, 0.2]}\n"
+           "  - {type: fluid, min: [0, 0], max: [0.2, 0.1]}\n";
+  };
+  auto courantWarnings = [&](const std::string& courant, const std::string& mps = "") {
+    std::vector<std::string> found;
+    for (const auto& w : warningsOf(courantScene(courant, mps)))
+      if (w.find("time.courant") != std::string::npos) found.push_back(w);
+    return found;
+  };
+  EXPECT_TRUE(courantWarnings("0.2").empty());
+  EXPECT_TRUE(courantWarnings("0.3").empty());
+  const auto ahead = courantWarnings("0.4");
+  ASSERT_EQ(ahead.size(), 1u);
+  EXPECT_NE(ahead[0].find("s.yaml:3"), std::string::npos) << ahead[0];
+  EXPECT_NE(ahead[0].find("exceeds 0.3"), std::string::npos) << ahead[0];
+  EXPECT_EQ(ahead[0].find("break down"), std::string::npos) << ahead[0];
+  const auto unstable = courantWarnings("0.8");
+  ASSERT_EQ(unstable.size(), 1u);
+  EXPECT_NE(unstable[0].find("exceeds 0.5"), std::string::npos) << unstable[0];
+  EXPECT_NE(unstable[0].find("break down"), std::string::npos) << unstable[0];
+  const auto paper = courantWarnings("0.3", "mps: {scheme: paper}\n");
+  ASSERT_EQ(paper.size(), 1u);
+  EXPECT_NE(paper[0].find("exceeds 0.25"), std::string::npos) << paper[0];
+  EXPECT_NE(paper[0].find("plain gradient"), std::string::npos) << paper[0];
+}
