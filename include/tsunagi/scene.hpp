@@ -23,10 +23,15 @@ struct Box {
   }
 };
 
+/// The largest Courant number of body particles, whatever time.courant says: the body-fluid
+/// force (eq. 15) and the contact model, whose search margin is 2.5 kBodyCourant l0, are
+/// validated at it (docs/numerics.md, "Time step").
+inline constexpr double kBodyCourant = 0.2;
+
 struct TimeSpec {
   double end = 0;              // s
   double dtMax = 1e-3;         // s, the largest step the solver may take
-  double courant = 0.2;        // u dt / l0 limit
+  double courant = 0.3;        // u dt / l0 limit (docs/numerics.md, "Time step": as accurate as 0.2)
   double accelerationNumber = 0.1;  // dt <= this * sqrt(l0 / g)
   double outputInterval = 0.05;  // s between particle files and diagnostics rows
   double bodiesInterval = 0;     // s between bodies.csv rows (0: the output interval)

@@ -290,16 +290,26 @@ void Simulation::setUpBodies() {
 
 double Simulation::chooseTimeStep() const {
   // Courant limit on the predicted velocity: (u_max + |g| dt) dt <= C l0, solved for dt;
-  // viscous limit dt <= 0.2 l0^2 / nu; never above the scene's dt_max.
-  double umax = 0;
-  for (std::size_t i = 0; i < p_.numOwned; ++i)
-    if (p_.kind[i] == Kind::Fluid || p_.kind[i] == Kind::Rigid) umax = std::max(umax, norm(p_.velocity[i]));
-  for (const auto& pm : paddles_) umax = std::max(umax, std::fabs(pm.velocity()));
-  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, &umax, 1, MPI_DOUBLE, MPI_MAX, comm_));
-  const double l0 = scene_.spacing, C = scene_.time.courant, g = norm(scene_.gravity);
+  // viscous limit dt <= 0.2 l0^2 / nu; never above the scene's dt_max. Body particles keep
+  // C <= kBodyCourant: eq. 15 between bodies and the contact model (whose search margin,
+  // 2.5 kBodyCourant l0, covers two bodies closing at that rate) are validated at it; at a
+  // margin of 0.75 l0 a corner meeting a face came out differently with the bodies' order
+  // swapped (validation.contact_corner_on_face).
+  double umax[2] = {0, 0};  // fluid and paddles; body particles
+  for (std::size_t i = 0; i < p_.numOwned; ++i) {
+    if (p_.kind[i] == Kind::Fluid) umax[0] = std::max(umax[0], norm(p_.velocity[i]));
+    else if (p_.kind[i] == Kind::Rigid) umax[1] = std::max(umax[1], norm(p_.velocity[i]));
+  }
+  for (const auto& pm : paddles_) umax[0] = std::max(umax[0], std::fabs(pm.velocity()));
+  TSUNAGI_MPI(MPI_Allreduce(MPI_IN_PLACE, umax, 2, MPI_DOUBLE, MPI_MAX, comm_));
+  const double l0 = scene_.spacing, g = norm(scene_.gravity);
+  auto courantLimit = [&](double u, double C) {
+    if (g > 0) return (-u + std::sqrt(u * u + 4 * g * C * l0)) / (2 * g);
+    return u > 0 ? C * l0 / u : std::numeric_limits<double>::infinity();
+  };
   double dt = scene_.time.dtMax;
-  if (g > 0) dt = std::min(dt, (-umax + std::sqrt(umax * umax + 4 * g * C * l0)) / (2 * g));
-  else if (umax > 0) dt = std::min(dt, C * l0 / umax);
+  dt = std::min(dt, courantLimit(umax[0], scene_.time.courant));
+  if (!scene_.bodies.empty()) dt = std::min(dt, courantLimit(umax[1], std::min(scene_.time.courant, kBodyCourant)));
   // Acceleration limit: the pressure kick of a step scales with g dt; above about
   // 0.1 sqrt(l0 / g) the semi-implicit step overshoots even when the fluid is at rest
   // (docs/stability.md: still water at dt = 14 ms gained 150 % energy in one step).
