@@ -27,6 +27,8 @@ struct Box {
 /// force (eq. 15) and the contact model, whose search margin is 2.5 kBodyCourant l0, are
 /// validated at it (docs/numerics.md, "Time step").
 inline constexpr double kBodyCourant = 0.2;
+/// The default time.courant under mps.scheme: paper (the default numerics': TimeSpec::courant).
+inline constexpr double kPaperCourant = 0.2;
 
 struct TimeSpec {
   double end = 0;              // s

@@ -421,6 +421,9 @@ SceneSpec parseScene(const Config& c) {
     p.repartitionImbalance = m.get<double>("repartition_imbalance", p.repartitionImbalance);
     if (p.repartitionImbalance <= 1.0) m.fail("repartition_imbalance", "must exceed 1");
   }
+  // The paper's plain MPS keeps the Courant number it is validated at, 0.2 (0.3 is the default
+  // numerics'; docs/numerics.md, "Time step"), unless the scene gives one.
+  if (s.mps.scheme == MpsScheme::Paper && !c.child("time").has("courant")) s.time.courant = kPaperCourant;
   {
     // Courant numbers measured on the dam break (docs/numerics.md, "Time step"; docs/stability.md,
     // "Large Courant numbers"): under the default numerics up to 0.3 the wall's impact pressure

@@ -10,10 +10,18 @@
 namespace tsunagi {
 namespace {
 // Work per particle for the partition and its imbalance: dummies only enter the neighbour
-// search and the number density, the others also the PPE (most of a step's time), so a dummy
-// counts a quarter (docs/performance.md: with equal weights the busier rank did 1.4x the mean
-// matrix work).
-int workWeight(Kind k) { return k == Kind::Dummy ? 1 : 4; }
+// search and the number density; wall particles have PPE rows, but about half a fluid row's
+// entries (their dummy neighbours are no unknowns) and no gradient, shifting or collision;
+// fluid and body particles do all of it. With equal weights the busier rank did 1.4x the mean
+// matrix work; with a wall particle counted as a fluid one, the MatMult flops were 1.3x apart
+// at 431k particles on 2 ranks, 1.2x with walls at half (docs/performance.md).
+int workWeight(Kind k) {
+  switch (k) {
+    case Kind::Dummy: return 1;
+    case Kind::Wall: return 2;
+    default: return 4;
+  }
+}
 }  // namespace
 
 Domain::Domain(MPI_Comm comm, const Box& box, std::array<bool, 3> periodic, int dimension, double re,

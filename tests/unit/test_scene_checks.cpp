@@ -174,6 +174,13 @@ TEST(SceneChecks, LargeCourantNumbersAreWarned) {
   ASSERT_EQ(unstable.size(), 1u);
   EXPECT_NE(unstable[0].find("exceeds 0.5"), std::string::npos) << unstable[0];
   EXPECT_NE(unstable[0].find("break down"), std::string::npos) << unstable[0];
+  // The paper's scheme steps at 0.2 unless the scene says otherwise, without a warning.
+  const SceneSpec paperDefault = parseScene(Config::fromString(
+      "dimension: 2\nspacing: 0.01\ntime: {end: 0.1}\nmps: {scheme: paper}\ngeometry:\n"
+      "  - {type: tank,  min: [0, 0], max: [0.2, 0.2]}\n  - {type: fluid, min: [0, 0], max: [0.2, 0.1]}\n",
+      "s.yaml"));
+  EXPECT_DOUBLE_EQ(paperDefault.time.courant, 0.2);
+  EXPECT_TRUE(paperDefault.warnings.empty());
   const auto paper = courantWarnings("0.3", "mps: {scheme: paper}\n");
   ASSERT_EQ(paper.size(), 1u);
   EXPECT_NE(paper[0].find("exceeds 0.25"), std::string::npos) << paper[0];
