@@ -36,9 +36,9 @@ ContactStage::ContactStage(MPI_Comm comm, const SceneSpec& s, const Particles& p
   TSUNAGI_MPI(MPI_Comm_rank(comm, &rank_));
   TSUNAGI_MPI(MPI_Comm_size(comm, &size_));
   // Search margin: pairs closer than l0 + margin are followed through the step. A body moves at
-  // most min(courant, kBodyCourant) l0 per step (the Courant limit of body particles), two
-  // bodies twice that; with room, 2.5 times: 0.5 l0 at kBodyCourant = 0.2.
-  margin_ = std::max(0.5, 2.5 * std::min(s.time.courant, kBodyCourant)) * l0_;
+  // most kBodyCourant l0 per step (the Courant limit of body particles), two bodies twice that;
+  // with room, 2.5 times: 0.5 l0.
+  margin_ = 2.5 * kBodyCourant * l0_;
   const double g = norm(s.gravity);
   gravity_ = g > 0 ? g : 9.81;
   for (const auto& b : s.bodies) {
