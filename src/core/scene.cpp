@@ -428,10 +428,11 @@ SceneSpec parseScene(const Config& c) {
     // Courant numbers measured on the dam break (docs/numerics.md, "Time step"; docs/stability.md,
     // "Large Courant numbers"): under the default numerics up to 0.3 the wall's impact pressure
     // stays as close to the C = 0.05 run as at 0.2; at 0.4-0.5 it comes 12-85 ms early at
-    // l0 = a/40-a/50; from 0.6 the run breaks down at those spacings. The plain gradient breaks
-    // down at 1 at l0 = 0.01 m.
+    // l0 = a/40-a/50; from 0.6 the run breaks down at those spacings, and at 0.5 one of them
+    // completes or breaks down with the solver's rounding. The plain gradient breaks down at 1
+    // at l0 = 0.01 m.
     const bool corrected = s.mps.gradientCorrection;
-    const double accurate = corrected ? 0.3 : 0.25, stable = corrected ? 0.5 : 0.25;
+    const double accurate = corrected ? 0.3 : 0.25, stable = corrected ? 0.4 : 0.25;
     if (s.time.courant > accurate) {
       std::ostringstream w;
       w << c.child("time").where("courant") << ": time.courant = " << s.time.courant;

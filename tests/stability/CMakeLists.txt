@@ -61,12 +61,13 @@ tsunagi_stability(courant_limit 1 0 --expect completed)
 tsunagi_stability_run(courant_limit_paper 1 5 ${SC}/courant_limit.yaml "--set mps.scheme=paper" check_stability.py
                       ${OUT}/courant_limit_paper --log ${OUT}/courant_limit_paper.log --expect breakdown --reason velocity_blowup)
 # At l0 = 0.01 m the acceleration limit, not C = 1, sets courant_limit's steps; at 4 mm the Courant
-# limit does, and 0.5 is the largest C the default numerics complete at every spacing measured
-# (docs/stability.md, "Large Courant numbers"). The run-up throws 20 of 1,250 particles over the
-# far wall at C = 0.5, as at 0.2 and 0.3: splash, legitimately removed.
-tsunagi_stability_run(courant_limit_fine 1 0 ${SC}/courant_limit.yaml "--set spacing=0.004 --set time.courant=0.5 --set output.diagnostics_every_step=true"
+# limit does, and 0.4 is the largest C the default numerics complete at every spacing measured
+# (at 0.5 this run completes or breaks down with the solver's rounding: docs/stability.md,
+# "Large Courant numbers"). The run-up throws some 20 of 1,250 particles over the far wall, as
+# at 0.2 and 0.3: splash, legitimately removed.
+tsunagi_stability_run(courant_limit_fine 1 0 ${SC}/courant_limit.yaml "--set spacing=0.004 --set time.courant=0.4 --set output.diagnostics_every_step=true"
                       check_stability.py ${OUT}/courant_limit_fine --log ${OUT}/courant_limit_fine.log --expect completed
-                      --courant 0.5 --allow-removed 25)
+                      --courant 0.4 --allow-removed 25)
 tsunagi_stability(dt_beyond_limit 1 0 --expect completed --courant 0.2)
 # Fixed by the acceleration limit dt <= 0.1 sqrt(l0 / g) (docs/numerics.md, time step).
 tsunagi_stability(dt_beyond_limit_still 1 0 --expect completed --courant 0.2)

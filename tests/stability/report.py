@@ -68,9 +68,10 @@ CASES = {
         "steps; at finer spacings C = 1 breaks down (courant_limit_fine, below). The paper's plain "
         "MPS breaks down (courant_limit_paper)."),
     "courant_limit_fine": ("completed",
-        "the same dam break at l0 = 4 mm and C = 0.5, where the Courant limit sets the step "
+        "the same dam break at l0 = 4 mm and C = 0.4, where the Courant limit sets the step "
         "(post-step Courant number {post_courant}): the largest C measured stable at every spacing "
-        "(below, Large Courant numbers). C = 0.6 completes here, C = 0.8 and 1 break down at 0.21 s."),
+        "(below, Large Courant numbers). C = 0.5 completes or breaks down (0.21 s) with the "
+        "solver's rounding, C = 0.8 and 1 break down at 0.21 s."),
     "courant_limit_paper": ("breakdown",
         "the same run under `mps.scheme: paper`: as the column falls the velocity Courant limit "
         "lets particles close in on each other faster than the pressure can push back, and the "
@@ -96,7 +97,7 @@ CASES = {
 # Variants: a case run from another case's scene with --set (tests/stability/CMakeLists.txt).
 SCENES = {"closed_box_paper": "closed_box", "courant_limit_paper": "courant_limit", "courant_limit_fine": "courant_limit"}
 VARIANT_OF = {"closed_box_paper": "`--set mps.scheme=paper`", "courant_limit_paper": "`--set mps.scheme=paper`",
-              "courant_limit_fine": "`--set spacing=0.004 --set time.courant=0.5 --set output.diagnostics_every_step=true`"}
+              "courant_limit_fine": "`--set spacing=0.004 --set time.courant=0.4 --set output.diagnostics_every_step=true`"}
 DIAGNOSTICS = ("diagnostics_hydrostatic_2d", "diagnostics_dam_break_2d")
 
 
@@ -336,15 +337,21 @@ The two breakdowns above are `mps.scheme: paper`'s; the default numerics complet
 
 `time.courant` accepts up to 1, and `courant_limit` completes at 1 because at l0 = 0.01 m the
 acceleration limit `0.1 √(l0/g)` keeps the post-step Courant number below 0.8. At finer spacings
-the Courant limit itself sets the step, and the default numerics break down above C = 0.5. The 2D
-dam break of input/dam_break_2d.yaml (column a = 0.146 m, 0.6 s, 1 rank):
+the Courant limit itself sets the step, and the default numerics break down above C = 0.4 to 0.5.
+The 2D dam break of input/dam_break_2d.yaml (column a = 0.146 m, 0.6 s, 1 rank):
 
-| l0 | C = 0.5 | 0.6 | 0.8 | 1.0 |
-|---|---|---|---|---|
-| a / 20 (7.3 mm) | completes | completes | completes | completes (acceleration limit: post-step C 0.79) |
-| a / 40 (3.65 mm) | completes | breaks down, 0.21 s | breaks down, 0.21 s | breaks down, 0.08 s |
-| a / 50 (2.92 mm) | completes | breaks down, 0.17 s | breaks down, 0.15 s | breaks down, 0.07 s |
-| courant_limit's tank, 4 mm | completes (`courant_limit_fine`) | completes | breaks down, 0.21 s | breaks down, 0.21 s |
+| l0 | C = 0.4 | 0.5 | 0.6 | 0.8 | 1.0 |
+|---|---|---|---|---|---|
+| a / 20 (7.3 mm) | completes | completes | completes | completes | completes (acceleration limit: post-step C 0.79) |
+| a / 40 (3.65 mm) | completes | completes | breaks down, 0.21 s | breaks down, 0.21 s | breaks down, 0.08 s |
+| a / 50 (2.92 mm) | completes | completes | breaks down, 0.17 s | breaks down, 0.15 s | breaks down, 0.07 s |
+| courant_limit's tank, 4 mm | completes (`courant_limit_fine`) | breaks down, 0.213 s | completes | breaks down, 0.21 s | breaks down, 0.21 s |
+
+At 0.5 to 0.6 the outcome is a matter of rounding: the 4 mm tank at C = 0.5 breaks down under the
+2D solver defaults (BoomerAMG strong threshold 0.25, no aggressive coarsening) and completes
+under the 3D ones (`-ppe_pc_hypre_boomeramg_agg_nl 1 -ppe_pc_hypre_boomeramg_strong_threshold
+0.5`) or at `-ppe_ksp_rtol 1e-10`, and completes at 0.45 and at 0.6: a solution different within
+the PPE's tolerance tips a run at the edge either way. 0.4 completes at every spacing measured.
 
 The breakdowns are the particle shifting's: its displacement `A re |u| dt ∇C` is an explicit
 diffusion of the positions whose coefficient grows with the step. At a / 40 and C = 0.7 the run
@@ -353,7 +360,7 @@ too, at the impact on the far wall. Capping the travel `|u| dt` in the coefficie
 C = 0.6 complete at a / 40 but not 0.8, and changed runs at C = 0.2 (a particle's corrected velocity
 can exceed the predicted one the limit bounds): not kept. Accuracy goes first anyway: above
 C = 0.3 the flow runs ahead of itself (numerics.md, "Time step"). A scene above 0.3 gets a
-warning, above 0.5 (0.25 under the plain gradient) one that says it may break down.
+warning, above 0.4 (0.25 under the plain gradient) one that says it may break down.
 """
 
 if __name__ == "__main__":

@@ -170,9 +170,9 @@ TEST(SceneChecks, LargeCourantNumbersAreWarned) {
   EXPECT_NE(ahead[0].find("s.yaml:3"), std::string::npos) << ahead[0];
   EXPECT_NE(ahead[0].find("exceeds 0.3"), std::string::npos) << ahead[0];
   EXPECT_EQ(ahead[0].find("break down"), std::string::npos) << ahead[0];
-  const auto unstable = courantWarnings("0.8");
+  const auto unstable = courantWarnings("0.5");
   ASSERT_EQ(unstable.size(), 1u);
-  EXPECT_NE(unstable[0].find("exceeds 0.5"), std::string::npos) << unstable[0];
+  EXPECT_NE(unstable[0].find("exceeds 0.4"), std::string::npos) << unstable[0];
   EXPECT_NE(unstable[0].find("break down"), std::string::npos) << unstable[0];
   // The paper's scheme steps at 0.2 unless the scene says otherwise, without a warning.
   const SceneSpec paperDefault = parseScene(Config::fromString(
