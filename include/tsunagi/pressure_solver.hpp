@@ -17,9 +17,8 @@
 namespace tsunagi {
 
 /// Install tsunagi's defaults for the PPE solver into PETSc's options database, without
-/// overriding anything the user already set (command line or scene). `planar` selects
-/// BoomerAMG's 2D coarsening (planarAmgByDefault in scene.hpp says when).
-void setDefaultPpeOptions(bool planar);
+/// overriding anything the user already set (command line or scene).
+void setDefaultPpeOptions();
 
 struct PpeResult {
   PetscInt iterations = 0;

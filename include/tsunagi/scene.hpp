@@ -115,13 +115,6 @@ MpsSpec mpsScheme(MpsScheme scheme);
 /// under the paper's plain MPS, which turns the different solver error of a kept hierarchy
 /// into 1- and 2-rank runs that drift apart (docs/performance.md).
 inline bool keepsAmgHierarchyByDefault(const MpsSpec& m) { return m.scheme != MpsScheme::Paper; }
-/// Whether the PPE takes BoomerAMG's 2D coarsening by default (strong threshold 0.25, no
-/// aggressive coarsening; docs/performance.md, "Other BoomerAMG options"): in 2D, but not under
-/// the paper's plain MPS, which amplifies a different preconditioner's solver error into 1- and
-/// 2-rank runs that drift apart (the hydrostatic tank's p_mid 0.25 % apart against 0.072 %).
-inline bool planarAmgByDefault(int dimension, const MpsSpec& m) {
-  return dimension == 2 && m.scheme != MpsScheme::Paper;
-}
 
 struct DomainSpec {
   bool given = false;

@@ -26,13 +26,9 @@ void setIfAbsent(const char* name, const char* value) {
 }
 }  // namespace
 
-void setDefaultPpeOptions(bool planar) {
-  // BoomerAMG: HMIS coarsening, ext+i interpolation, P_max 4. For 3D a strong threshold of
-  // 0.5 and one level of aggressive coarsening (the usual choice for 3D Poisson problems); for
-  // 2D (planar) hypre's 0.25 and no aggressive coarsening, which halve the CG iterations there
-  // (10.7 -> 5.7 on the paper's flume at l0 = 0.005 m) for a dearer set-up that the kept
-  // hierarchy seldom pays; in 3D the same change doubles the set-up and CG time
-  // (docs/performance.md, "Other BoomerAMG options").
+void setDefaultPpeOptions() {
+  // 3D-suited BoomerAMG: HMIS coarsening, ext+i interpolation, P_max 4, strong threshold
+  // 0.5, one level of aggressive coarsening (the usual choice for 3D Poisson problems).
   setIfAbsent("-ppe_ksp_type", "cg");
   setIfAbsent("-ppe_ksp_rtol", "1e-8");
   setIfAbsent("-ppe_ksp_max_it", "500");
@@ -41,8 +37,8 @@ void setDefaultPpeOptions(bool planar) {
   setIfAbsent("-ppe_pc_hypre_boomeramg_coarsen_type", "HMIS");
   setIfAbsent("-ppe_pc_hypre_boomeramg_interp_type", "ext+i");
   setIfAbsent("-ppe_pc_hypre_boomeramg_P_max", "4");
-  setIfAbsent("-ppe_pc_hypre_boomeramg_strong_threshold", planar ? "0.25" : "0.5");
-  setIfAbsent("-ppe_pc_hypre_boomeramg_agg_nl", planar ? "0" : "1");
+  setIfAbsent("-ppe_pc_hypre_boomeramg_strong_threshold", "0.5");
+  setIfAbsent("-ppe_pc_hypre_boomeramg_agg_nl", "1");
   // One forward Gauss-Seidel sweep down and one backward sweep up (hypre's own pairing; the
   // cycle stays symmetric, as CG needs) instead of a symmetric sweep on both legs: half the
   // smoothing work per cycle at the same iteration count (docs/performance.md, "Smoother").

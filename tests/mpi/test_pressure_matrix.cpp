@@ -139,7 +139,7 @@ class PressureMatrix : public ::testing::Test {
  protected:
   void SetUp() override {
     alarm(120);
-    setDefaultPpeOptions(true);  // tankScene() is 2D
+    setDefaultPpeOptions();
   }
   void TearDown() override { alarm(0); }
 };

@@ -345,13 +345,14 @@ The 2D dam break of input/dam_break_2d.yaml (column a = 0.146 m, 0.6 s, 1 rank):
 | a / 20 (7.3 mm) | completes | completes | completes | completes | completes (acceleration limit: post-step C 0.79) |
 | a / 40 (3.65 mm) | completes | completes | breaks down, 0.21 s | breaks down, 0.21 s | breaks down, 0.08 s |
 | a / 50 (2.92 mm) | completes | completes | breaks down, 0.17 s | breaks down, 0.15 s | breaks down, 0.07 s |
-| courant_limit's tank, 4 mm | completes (`courant_limit_fine`) | breaks down, 0.213 s | completes | breaks down, 0.21 s | breaks down, 0.21 s |
+| courant_limit's tank, 4 mm | completes (`courant_limit_fine`) | completes; breaks down at 0.213 s under the 2D coarsening below | completes | breaks down, 0.21 s | breaks down, 0.21 s |
 
-At 0.5 to 0.6 the outcome is a matter of rounding: the 4 mm tank at C = 0.5 breaks down under the
-2D solver defaults (BoomerAMG strong threshold 0.25, no aggressive coarsening) and completes
-under the 3D ones (`-ppe_pc_hypre_boomeramg_agg_nl 1 -ppe_pc_hypre_boomeramg_strong_threshold
-0.5`) or at `-ppe_ksp_rtol 1e-10`, and completes at 0.45 and at 0.6: a solution different within
-the PPE's tolerance tips a run at the edge either way. 0.4 completes at every spacing measured.
+At 0.5 to 0.6 the outcome is a matter of rounding: the 4 mm tank at C = 0.5 completes under the
+default solver options and breaks down at 0.213 s under BoomerAMG's 2D coarsening
+(`-ppe_pc_hypre_boomeramg_agg_nl 0 -ppe_pc_hypre_boomeramg_strong_threshold 0.25`), which
+completes at 0.45, at 0.6 and at `-ppe_ksp_rtol 1e-10`: a solution different within the PPE's
+tolerance tips a run at the edge either way. 0.4 completes at every spacing measured (the
+a / 20 to a / 50 rows at 0.4 were run under the 2D coarsening; at 0.5 they complete under both).
 
 The breakdowns are the particle shifting's: its displacement `A re |u| dt ∇C` is an explicit
 diffusion of the positions whose coefficient grows with the step. At a / 40 and C = 0.7 the run
