@@ -17,8 +17,9 @@
 namespace tsunagi {
 
 /// Install tsunagi's defaults for the PPE solver into PETSc's options database, without
-/// overriding anything the user already set (command line or scene).
-void setDefaultPpeOptions();
+/// overriding anything the user already set (command line or scene); rtol is the default of
+/// -ppe_ksp_rtol (defaultPpeTolerance() of the scene's numerics).
+void setDefaultPpeOptions(double rtol = 1e-8);
 
 struct PpeResult {
   PetscInt iterations = 0;
@@ -60,6 +61,9 @@ class PressureSolver {
   /// Rebuild the hierarchy of saveHierarchy() on the same ranks and particles (collective):
   /// the next solve then decides to keep it exactly as the saved run would.
   void restoreHierarchy(const Particles& p, const SavedHierarchy& in);
+
+  /// The relative tolerance the solves stop at (-ppe_ksp_rtol), for the run's summary.
+  double relativeTolerance() const;
 
   /// The last assembled matrix (tests: symmetry, comparison with a direct solve).
   Mat matrix() const { return A_; }

@@ -153,7 +153,7 @@ Simulation::Simulation(MPI_Comm comm, SceneSpec scene, RunOptions options)
   }
   if (hasFluid_ && scene_.fluid.reference.enabled) checkPressureReference();
   if (hasFluid_) {
-    setDefaultPpeOptions();
+    setDefaultPpeOptions(defaultPpeTolerance(scene_.mps));
     // A kept hierarchy's set-up counts as 6 CG iterations in the rule that rebuilds it
     // (docs/performance.md, "Keeping the AMG hierarchy").
     solver_ = std::make_unique<PressureSolver>(comm_, keepsAmgHierarchyByDefault(scene_.mps) ? 6.0 : 0.0);

@@ -333,6 +333,7 @@ void Simulation::writeSummary(const std::string& status, const std::string& reas
   j.open("ppe_iterations");
   j.field("mean", ppeSolves_ > 0 ? ppeIterationsSum_ / ppeSolves_ : 0.0).field("max", ppeIterationsMax_);
   j.field("solves", ppeSolves_).field("amg_setups", ppeSetups_).field("max_relative_residual", ppeResidualMax_);
+  if (solver_) j.field("rtol", solver_->relativeTolerance());  // -ppe_ksp_rtol: what the residual is held to
   j.close();
   if (scene_.fluid.reference.enabled) {  // fluid.pressure_reference (since this run's start or restart)
     j.open("pressure_reference");

@@ -1,6 +1,7 @@
 #include "tsunagi/pressure_solver.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <unordered_map>
 #include <stdexcept>
 
@@ -26,11 +27,13 @@ void setIfAbsent(const char* name, const char* value) {
 }
 }  // namespace
 
-void setDefaultPpeOptions() {
+void setDefaultPpeOptions(double rtol) {
   // 3D-suited BoomerAMG: HMIS coarsening, ext+i interpolation, P_max 4, strong threshold
   // 0.5, one level of aggressive coarsening (the usual choice for 3D Poisson problems).
   setIfAbsent("-ppe_ksp_type", "cg");
-  setIfAbsent("-ppe_ksp_rtol", "1e-8");
+  char rtolText[32];
+  std::snprintf(rtolText, sizeof rtolText, "%g", rtol);
+  setIfAbsent("-ppe_ksp_rtol", rtolText);
   setIfAbsent("-ppe_ksp_max_it", "500");
   setIfAbsent("-ppe_pc_type", "hypre");
   setIfAbsent("-ppe_pc_hypre_type", "boomeramg");
@@ -71,6 +74,13 @@ PressureSolver::PressureSolver(MPI_Comm comm, double keepHierarchyCost) : comm_(
     throw SceneError("PETSc rejected an option of the pressure solver: check the scene's petsc: block and the "
                      "-ppe_ options on the command line (run with -help to list them)");
   }
+}
+
+double PressureSolver::relativeTolerance() const {
+  PetscReal rtol = 0, abstol = 0, dtol = 0;
+  PetscInt maxIt = 0;
+  TSUNAGI_PETSC(KSPGetTolerances(ksp_, &rtol, &abstol, &dtol, &maxIt));
+  return static_cast<double>(rtol);
 }
 
 PressureSolver::~PressureSolver() {

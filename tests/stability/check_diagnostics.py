@@ -7,8 +7,8 @@ usage: check_diagnostics.py hydrostatic OUTDIR [--depth 0.3] [--dt-max 1e-3]
 Both: every column of diagnostics.csv (the 23 of src/app/simulation_run.cpp), one row per
 output from t = 0 to the end, every value finite, time, step and wall time increasing,
 0 < dt <= dt_max, energy_total = the sum of its four parts, fluid volume error exactly 0 and no
-particle removed (the particles are the mass), PPE iterations > 0 and relative residual < 1e-7
-after t = 0 (the solver's tolerance is 1e-8 in the same norm), post-step Courant number <= 1,
+particle removed (the particles are the mass), PPE iterations > 0 and relative residual below ten
+times the solver's tolerance after t = 0 (summary.json's ppe_iterations.rtol, the same norm), post-step Courant number <= 1,
 imbalance >= 1, ghost fraction in [0, 1], and the smallest particle distance above l0/4 (the
 kernel w = re/r - 1 diverges at r = 0; the collision model keeps pairs near
 collision_distance, 0.9 l0 by default: measured 0.89 l0 (hydrostatic) and 0.80 l0 (dam break);
@@ -131,7 +131,9 @@ def common(rep, outdir, dt_max):
     rep.check(np.all(d["particles_removed"] == 0) and s["particles_removed"] == 0, "no particle removed")
     it, res = d["ppe_iterations"][late], d["ppe_relative_residual"][late]
     rep.check(np.all(it > 0) and np.all(it < 500), f"PPE iterations > 0 (and < 500) after t = 0 ({int(it.min())}..{int(it.max())})")
-    rep.check(np.all(res < 1e-7) and np.all(res >= 0), f"PPE relative residual < 1e-7 after t = 0 (max {res.max():.2e})")
+    limit = 10 * s["ppe_iterations"]["rtol"]
+    rep.check(np.all(res < limit) and np.all(res >= 0),
+              f"PPE relative residual < {limit:.0e} (10 x the solver's rtol) after t = 0 (max {res.max():.2e})")
     rep.check(np.all(d["max_courant"] <= 1.0), f"post-step Courant number <= 1 (max {d['max_courant'].max():.3f})")
     rep.check(np.all(d["imbalance"] >= 1 - 1e-12) and np.all((d["ghost_fraction"] >= 0) & (d["ghost_fraction"] <= 1)),
               f"imbalance >= 1 (max {d['imbalance'].max():.3f}), ghost fraction in [0, 1] (max {d['ghost_fraction'].max():.3f})")
@@ -164,9 +166,9 @@ def common(rep, outdir, dt_max):
     rep.check(wpss is not None and math.isclose(wpss, s["wall_time_s"] / s["simulated_time"], rel_tol=1e-6),
               f"wall seconds per simulated second {wpss} = wall_time_s / simulated_time")
     ppe = s.get("ppe_iterations", {})
-    rep.check(ppe.get("max", 0) >= it.max() and 0 < ppe.get("max_relative_residual", 1) < 1e-7,
+    rep.check(ppe.get("max", 0) >= it.max() and 0 < ppe.get("max_relative_residual", 1) < limit,
               f"summary.json ppe_iterations: max {ppe.get('max')} >= the rows', max relative residual "
-              f"{ppe.get('max_relative_residual', float('nan')):.2e} < 1e-7")
+              f"{ppe.get('max_relative_residual', float('nan')):.2e} < {limit:.0e}")
     return s, d, late
 
 

@@ -28,8 +28,9 @@ usage: check_stability.py OUTDIR --expect completed|breakdown [--reason REASON] 
     delta = (eps_max + 0.01) PE_rel, eps_max = the largest compressibility_mean after t = 0
     (capped at 0.05, the compressibility warning level). A blow-up or a wall leak gains
     energy by orders more;
-  * [ppe] the PPE converged at every output: relative residual < 1e-7 (the solver's tolerance
-    is 1e-8; a row reports the last solve only) and iterations < 500 (ppe_ksp_max_it);
+  * [ppe] the PPE converged at every output: relative residual below ten times the solver's
+    tolerance (summary.json's ppe_iterations.rtol, -ppe_ksp_rtol; a row reports the last solve
+    only) and iterations < 500 (ppe_ksp_max_it);
   * with --courant C (and output.diagnostics_every_step: true, one row per step):
     [dt_ceiling] every dt <= sqrt(C l0 / g), the limiter's value at rest: a dt_max beyond the
     limit is never taken; [dt_rule] every dt <= the limit (u + g dt) dt = C l0 solved for the
@@ -233,8 +234,9 @@ def check_completed(args, rep, s, header, d, files):
 
     # PPE.
     res = d["ppe_relative_residual"][late]
-    rep.check(np.all(res < 1e-7), f"PPE relative residual < 1e-7 at every output (max {np.max(res) if res.size else 0:.2e})",
-              "ppe")
+    limit = 10 * s["ppe_iterations"]["rtol"]
+    rep.check(np.all(res < limit), f"PPE relative residual < {limit:.0e} (10 x the solver's rtol) at every output "
+              f"(max {np.max(res) if res.size else 0:.2e})", "ppe")
     rep.check(np.all(d["ppe_iterations"][late] < 500) and s["ppe_iterations"]["max"] < 500,
               f"PPE iterations below the limit 500 (max {s['ppe_iterations']['max']})", "ppe")
 

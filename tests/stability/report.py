@@ -253,7 +253,7 @@ def main(argv=None):
       "mean number-density error ε (≤ ε·PE_rel of potential energy, PE_rel = the fluid's initial potential "
       "energy above its floor) and the known spurious wall velocities (≤ 10 % of √(gH)) carry ≤ 1 % of "
       "PE_rel; the scheme itself only dissipates;")
-    w("- **no NaN**, no fluid particle inside a wall, PPE relative residual < 1e-7, and the case's body "
+    w("- **no NaN**, no fluid particle inside a wall, PPE relative residual below ten times the solver's tolerance (`-ppe_ksp_rtol`), and the case's body "
       "checks; with `--courant` the time step rule, every step.")
     w("")
     w("Columns: *mass error* = final fluid volume error; *E/E0* = largest (E − W)/E0 over the outputs "
