@@ -115,11 +115,12 @@ MpsSpec mpsScheme(MpsScheme scheme);
 /// under the paper's plain MPS, which turns the different solver error of a kept hierarchy
 /// into 1- and 2-rank runs that drift apart (docs/performance.md).
 inline bool keepsAmgHierarchyByDefault(const MpsSpec& m) { return m.scheme != MpsScheme::Paper; }
-/// The PPE's default relative tolerance (-ppe_ksp_rtol): 1e-6 under the default numerics, where
+/// The PPE's default relative tolerance (-ppe_ksp_rtol): 1e-7 under the default numerics, where
 /// loads, levels and 1- against 2-rank runs move by less than their scatter from 1e-8 and CG
-/// needs a quarter fewer iterations; 1e-8 under the paper's plain MPS, which amplifies the
-/// solver's error into 1- and 2-rank runs 1 % apart at 1e-6 (docs/performance.md, "Tolerance").
-inline double defaultPpeTolerance(const MpsSpec& m) { return m.scheme == MpsScheme::Paper ? 1e-8 : 1e-6; }
+/// needs an eighth fewer iterations (at 1e-6 the solitary wave's celerity on 2 ranks left its
+/// 3 % band); 1e-8 under the paper's plain MPS, which amplifies the solver's error into 1- and
+/// 2-rank runs 1 % apart at 1e-6 (docs/performance.md, "Tolerance").
+inline double defaultPpeTolerance(const MpsSpec& m) { return m.scheme == MpsScheme::Paper ? 1e-8 : 1e-7; }
 
 struct DomainSpec {
   bool given = false;
