@@ -19,7 +19,7 @@ namespace tsunagi {
 /// Install tsunagi's defaults for the PPE solver into PETSc's options database, without
 /// overriding anything the user already set (command line or scene); rtol is the default of
 /// -ppe_ksp_rtol (defaultPpeTolerance() of the scene's numerics).
-void setDefaultPpeOptions(double rtol = 1e-8);
+void setDefaultPpeOptions(double rtol);
 
 struct PpeResult {
   PetscInt iterations = 0;

@@ -139,7 +139,7 @@ class PressureMatrix : public ::testing::Test {
  protected:
   void SetUp() override {
     alarm(120);
-    setDefaultPpeOptions();
+    setDefaultPpeOptions(1e-8);  // the paper's tolerance: the solves below are checked against it
   }
   void TearDown() override { alarm(0); }
 };
@@ -236,7 +236,7 @@ TEST_F(PressureMatrix, SymmetricDominantAndMatchesDirectSolve) {
   PCHK(MatDestroy(&D));
 
   // Direct solve of the same system (LU on the sequential copy) vs the CG + BoomerAMG
-  // solution with the default options (rtol 1e-8 on the unpreconditioned residual). The
+  // solution with the options of SetUp (rtol 1e-8 on the unpreconditioned residual). The
   // matrix is well conditioned (diagonally dominant, Dirichlet surface close to every
   // particle), so the error is far below 1e-6 relative: measured 1.6e-10 (1 rank) and
   // 2.2e-10 (2 ranks) after 12 iterations, N = 222.
